@@ -125,6 +125,8 @@ BAD = [
     (["chart", "--omega", "0.5:6:1e15", "--mass-ratio", "0:1:10", "--amplitude", "0.1"], "omega"),
     (["chart", "--omega", "0.5:6:10", "--mass-ratio", "0:1:10", "--amplitude", "0.1", "--out", "x.txt"], "--out"),
     (["figures", "--out", "/tmp/stsbook-never", "--only", "no-such-figure"], "figure"),
+    (["figures", "--out", "/tmp/stsbook-never", "--layout", "phone"], "--layout.*'wide', 'stacked'"),
+    (["figures", "--out", "/tmp/stsbook-never", "--layout", ""], "--layout.*'wide', 'stacked'"),
 ]
 
 
@@ -156,3 +158,66 @@ def test_figures_list_and_render_one(tmp_path):
 def test_figures_needs_out():
     rc, _, err = run("figures")
     assert rc == 2 and "--out" in err and len(err.strip().splitlines()) == 1
+
+
+def png_size(path):
+    """(width, height) in pixels from a PNG's IHDR chunk."""
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+
+
+def test_figures_layout_stacked_writes_the_phone_layout(tmp_path):
+    # fig1-geometry: three panels side by side (wide), one above the other on a phone
+    rc, out, err = run("figures", "--out", str(tmp_path), "--only", "fig1-geometry", "--json")
+    assert rc == 0, err
+    rc, out, err = run("figures", "--out", str(tmp_path), "--only", "fig1-geometry", "--layout", "stacked",
+                       "--json")
+    assert rc == 0 and err == "", err
+    stacked = [tmp_path / "fig1-geometry-stacked.png", tmp_path / "fig1-geometry-stacked.svg"]
+    assert json.loads(out) == {"files": [str(p) for p in stacked]}
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "fig1-geometry-stacked.png", "fig1-geometry-stacked.svg", "fig1-geometry.png", "fig1-geometry.svg"]
+    w, h = png_size(tmp_path / "fig1-geometry.png")
+    ws, hs = png_size(tmp_path / "fig1-geometry-stacked.png")
+    assert w > h and hs > ws, ((w, h), (ws, hs))
+    assert ws < w                                   # narrower: a phone's column
+    assert b"<svg" in stacked[1].read_bytes()[:500]
+
+
+@pytest.fixture
+def flat_figure(monkeypatch):
+    """A registry of one real figure and one without a phone layout ("test-flat")."""
+    from matplotlib.figure import Figure
+
+    import stsbook.figures as figs
+
+    real = figs.load_all()["mode-shape"]
+    monkeypatch.setattr(figs, "REGISTRY", {"mode-shape": real})
+
+    @figs.figure("test-flat")
+    def fig_test_flat():
+        fig = Figure(figsize=(4, 3), layout="constrained")
+        fig.add_subplot().plot([0, 1], [0, 1])
+        return fig
+    return fig_test_flat
+
+
+def test_figures_layout_stacked_without_phone_layout(flat_figure, tmp_path, capsys):
+    from stsbook.cli import main
+
+    # named with --only: one line naming the figure and the option, exit 2, nothing written
+    rc = main(["figures", "--out", str(tmp_path), "--only", "mode-shape", "test-flat", "--layout", "stacked"])
+    err = capsys.readouterr().err
+    assert rc == 2 and list(tmp_path.iterdir()) == []
+    assert err.count("\n") == 1 and "test-flat" in err and "--layout" in err and "mode-shape" not in err, err
+    # every figure: the one without is skipped with one note line, the others are written
+    rc = main(["figures", "--out", str(tmp_path), "--layout", "stacked", "--json"])
+    out, err = capsys.readouterr()
+    assert rc == 0
+    assert json.loads(out)["files"] == [str(tmp_path / "mode-shape-stacked.png"),
+                                        str(tmp_path / "mode-shape-stacked.svg")]
+    assert err.count("\n") == 1 and "note:" in err and "test-flat" in err and "--layout stacked" in err, err
+    # the wide layout draws it as any other
+    rc = main(["figures", "--out", str(tmp_path), "--only", "test-flat", "--json"])
+    assert rc == 0 and (tmp_path / "test-flat.png").exists()

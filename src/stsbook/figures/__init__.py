@@ -147,7 +147,7 @@ def load_all():
     return dict(sorted(REGISTRY.items()))
 
 
-def save_all(out_dir, names=None, formats=("png", "svg"), dpi=150):
+def save_all(out_dir, names=None, formats=("png", "svg"), dpi=150, *, layout="wide"):
     """Render registered figures to ``out_dir/<name>.<fmt>``; return the written paths.
 
     Parameters
@@ -160,6 +160,9 @@ def save_all(out_dir, names=None, formats=("png", "svg"), dpi=150):
         Matplotlib file formats, one file each.
     dpi : float
         Resolution of raster formats.
+    layout : {"wide", "stacked"}
+        The book's wide figures, or their phone layouts as ``<name>-stacked.<fmt>``
+        (:func:`file_stem`).
 
     Returns
     -------
@@ -169,9 +172,10 @@ def save_all(out_dir, names=None, formats=("png", "svg"), dpi=150):
     Raises
     ------
     ValueError
-        For an unknown name (:func:`selected`).
+        For an unknown name (:func:`selected`), or ``layout="stacked"`` for a figure without a
+        phone layout.
     """
-    return [path for path in iter_save(out_dir, names, formats, dpi)]
+    return [path for path in iter_save(out_dir, names, formats, dpi, layout=layout)]
 
 
 def selected(names=None):
@@ -201,7 +205,26 @@ def selected(names=None):
     return reg
 
 
-def iter_save(out_dir, names=None, formats=("png", "svg"), dpi=150):
+def file_stem(name, layout="wide"):
+    """The output file stem of figure ``name`` in ``layout``: ``name`` or ``name-stacked``.
+
+    Parameters
+    ----------
+    name : str
+        Registry name.
+    layout : {"wide", "stacked"}
+        The layout written.
+
+    Returns
+    -------
+    str
+        ``name`` for the wide figure, ``name + "-stacked"`` for its phone layout (so both fit
+        in one directory).
+    """
+    return name if layout == "wide" else f"{name}-{layout}"
+
+
+def iter_save(out_dir, names=None, formats=("png", "svg"), dpi=150, *, layout="wide"):
     """Like :func:`save_all`, yielding each path as soon as it is written.
 
     ``out_dir`` is created if missing (not its parents). Each file is written atomically
@@ -217,11 +240,19 @@ def iter_save(out_dir, names=None, formats=("png", "svg"), dpi=150):
         Matplotlib file formats, one file each.
     dpi : float
         Resolution of raster formats.
+    layout : {"wide", "stacked"}
+        The wide figures (``<name>.<fmt>``) or their phone layouts (``<name>-stacked.<fmt>``).
 
     Yields
     ------
     pathlib.Path
         Each file once it is complete.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name or layout, or ``layout="stacked"`` for a figure without a phone
+        layout (checked for all figures before the first is drawn).
     """
     import pathlib
 
@@ -233,13 +264,19 @@ def iter_save(out_dir, names=None, formats=("png", "svg"), dpi=150):
     from stsbook.files import atomic_path
 
     reg = selected(names)
+    if layout not in LAYOUTS:
+        raise ValueError(f"layout must be one of {', '.join(LAYOUTS)} (got {layout!r})")
+    if layout == "stacked":
+        flat = [name for name, fn in reg.items() if fn.phone_order is None]
+        if flat:
+            raise ValueError(f"layout 'stacked': figure(s) {', '.join(flat)} have no phone layout")
     out = pathlib.Path(out_dir)
     out.mkdir(exist_ok=True)
     for name, fn in reg.items():
-        fig = fn()
+        fig = fn(layout=layout)
         try:
             for fmt in formats:
-                path = out / f"{name}.{fmt}"
+                path = out / f"{file_stem(name, layout)}.{fmt}"
                 with atomic_path(path) as tmp:
                     fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
                 yield path
