@@ -105,7 +105,7 @@ def _violations(qualname, obj):
 
 
 #: Callables whose parameter only shares a name with the physical one (``omega=True``: a CLI flag).
-NOT_PHYSICAL = {"stsbook.cli.common.add_physics_args"}
+NOT_PHYSICAL = {"stsbook.cli.arguments.add_physics_args"}
 
 
 def test_one_argument_order():

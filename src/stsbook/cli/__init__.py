@@ -13,14 +13,16 @@ Each subcommand lives in its own module of this package and exposes
 
 Modules:
 
+- ``arguments``: Argument types and checks shared by the CLI subcommands: numbers, ranges, output
+  paths, options
 - ``atmosphere_options``: Atmosphere and drag options shared by ``stsbook simulate --atmosphere``
   and ``stsbook roll --drag``
 - ``chart``: ``stsbook chart``: stability chart over Omega and ms/mt (or A0/lc)
-- ``common``: Shared argument types and output helpers for the CLI subcommands
 - ``figures``: ``stsbook figures``: regenerate every figure of the book as PNG and SVG
 - ``inplane``: ``stsbook inplane``: 4x4 Floquet analysis of the coupled pitch-length equations at
   one point
 - ``modes``: ``stsbook modes``: natural frequencies of the tether's transverse modes at one ms/mt
+- ``output``: Output helpers shared by the CLI subcommands: notes, progress bars, JSON, verdict lines
 - ``roll``: ``stsbook roll``: Floquet analysis of the roll equation at one point
 - ``simulate``: ``stsbook simulate``: the linear roll history, optionally with the rotating-
   atmosphere forcing (Fig. 4)
@@ -38,7 +40,8 @@ import re
 import sys
 import warnings
 
-from stsbook.cli.common import CURRENT, UsageError
+from stsbook.cli.arguments import UsageError
+from stsbook.cli.output import CURRENT
 
 DESCRIPTION = """\
 Roll stability of a Shuttle-tethered subsatellite with a flexible massive tether
@@ -70,7 +73,8 @@ class _Parser(argparse.ArgumentParser):
 def build_parser():
     """The ``stsbook`` argument parser with every subcommand of :mod:`stsbook.cli` registered.
 
-    Each module of the package (``common`` and private modules excepted) that defines
+    Each module of the package (the shared ``arguments`` and ``output`` and private modules
+    excepted) that defines
     ``register(subparsers)`` adds one subcommand; errors print one line and exit with code 2.
 
     Returns
@@ -86,7 +90,7 @@ def build_parser():
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
-        if info.name in ("common",) or info.name.startswith("_"):
+        if info.name in ("arguments", "output") or info.name.startswith("_"):
             continue
         module = importlib.import_module(f"{__name__}.{info.name}")
         if hasattr(module, "register"):

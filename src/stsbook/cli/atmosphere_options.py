@@ -1,7 +1,7 @@
 """Atmosphere and drag options shared by ``stsbook simulate --atmosphere`` and ``stsbook roll --drag``."""
 from __future__ import annotations
 
-from stsbook.cli.common import UsageError, finite_float
+from stsbook.cli.arguments import UsageError, finite_float
 
 #: (dest, flag, DragModel field, factor to SI, valid range (lo, hi), help)
 ATMOSPHERE_OPTIONS = (

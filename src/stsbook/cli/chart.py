@@ -6,8 +6,9 @@ import sys
 import numpy as np
 
 from stsbook import validation as _v
-from stsbook.cli.common import (UsageError, add_model_args, add_variant, emit_json, model_options, note,
-                                output_file, parse_range)
+from stsbook.cli.arguments import (UsageError, add_model_args, add_variant, model_options, output_file,
+                                   parse_range)
+from stsbook.cli.output import emit_json, note
 from stsbook.files import atomic_path
 from stsbook.validation import MAX_CHART_POINTS
 

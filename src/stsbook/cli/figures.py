@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import sys
 
-from stsbook.cli.common import UsageError, emit_json, note, output_dir, progress_bar
+from stsbook.cli.arguments import UsageError, output_dir
+from stsbook.cli.output import emit_json, note, progress_bar
 
 FORMATS = ("png", "svg")
 

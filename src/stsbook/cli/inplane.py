@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import math
 
-from stsbook.cli.common import UsageError, add_physics_args, emit_json, point_text, print_verdict
+from stsbook.cli.arguments import UsageError, add_physics_args
+from stsbook.cli.output import emit_json, point_text, print_verdict
 from stsbook.inplane.control import LAWS, law_by_name
 from stsbook.inplane.floquet import MAX_GAIN_PERIOD, floquet_inplane
 

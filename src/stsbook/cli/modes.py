@@ -2,8 +2,9 @@
 from __future__ import annotations
 
 from stsbook import validation as _v
-from stsbook.cli import common
-from stsbook.cli.common import add_variant, emit_json, finite_float
+from stsbook.cli import output
+from stsbook.cli.arguments import add_variant, finite_float
+from stsbook.cli.output import emit_json
 from stsbook.results import jsonable
 from stsbook.tether.mode_tongues import mode_vs_tongue
 from stsbook.tether.mode_frequencies import tether_modes
@@ -43,7 +44,7 @@ def _run(args):
     hits = None
     worst = max(m.change for m in sets.values())
     if worst > 1e-10:
-        common.note(f"the frequencies are accurate to about {worst:.1g} relative here (the rounding limit "
+        output.note(f"the frequencies are accurate to about {worst:.1g} relative here (the rounding limit "
                     f"of double precision at ms/mt = {args.mass_ratio:g} with {args.count} modes)")
     if args.amplitude is not None:
         hits = {plane: [mode_vs_tongue(args.mass_ratio, args.amplitude, mode=k, plane=plane, variant=args.variant)
@@ -52,7 +53,7 @@ def _run(args):
         beyond = sorted({k for plane in PLANES for k in range(2, args.count + 1)
                          if sets[plane].omega[k - 1] > _v.OMEGA_MAX})
         if beyond:
-            common.note(f"modes {beyond[0]}-{beyond[-1]} have Omega > {_v.OMEGA_MAX:g}, beyond the roll model's "
+            output.note(f"modes {beyond[0]}-{beyond[-1]} have Omega > {_v.OMEGA_MAX:g}, beyond the roll model's "
                         f"range; they are not compared with the tongues")
         out["amplitude_ratio"] = args.amplitude
         out["variant"] = args.variant

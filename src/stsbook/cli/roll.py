@@ -2,8 +2,9 @@
 from __future__ import annotations
 
 from stsbook.cli.atmosphere_options import add_atmosphere_args, drag_model_from_args, given_atmosphere_options
-from stsbook.cli.common import (UsageError, add_model_args, add_physics_args, add_variant, emit_json,
-                                model_options, physical_json, point_text, print_verdict, resolve_physical)
+from stsbook.cli.arguments import (UsageError, add_model_args, add_physics_args, add_variant, model_options,
+                                   resolve_physical)
+from stsbook.cli.output import emit_json, physical_json, point_text, print_verdict
 from stsbook.floquet import trace_case
 from stsbook.results import jsonable
 from stsbook.roll.floquet import floquet_roll

@@ -7,8 +7,8 @@ import pathlib
 import numpy as np
 
 from stsbook import validation as _v
-from stsbook.cli.common import (MASS_HELP, UsageError, emit_json, finite_float, number, output_file,
-                                progress_bar)
+from stsbook.cli.arguments import MASS_HELP, UsageError, finite_float, number, output_file
+from stsbook.cli.output import emit_json, progress_bar
 from stsbook.files import atomic_path
 from stsbook.tether.chain import MAX_BEADS
 from stsbook.tether.chain_initial import SHAPES

@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 from stsbook import validation as _v
-from stsbook.cli.common import add_physics_args, add_variant, emit_json, parse_orders, progress_bar
+from stsbook.cli.arguments import add_physics_args, add_variant, parse_orders
+from stsbook.cli.output import emit_json, progress_bar
 from stsbook.roll.tongues import tongue
 
 
