@@ -221,3 +221,17 @@ def test_figures_layout_stacked_without_phone_layout(flat_figure, tmp_path, caps
     # the wide layout draws it as any other
     rc = main(["figures", "--out", str(tmp_path), "--only", "test-flat", "--json"])
     assert rc == 0 and (tmp_path / "test-flat.png").exists()
+
+
+def test_emit_json_writes_results_as_their_as_dict():
+    import io
+
+    from stsbook.cli.output import emit_json
+    from stsbook.roll.tongues import tongue
+
+    ts = [tongue(n, 2.0, 0.01) for n in (1, 2)]
+    direct, nested = io.StringIO(), io.StringIO()
+    emit_json({"mass_ratio": 2.0, "tongues": [t.as_dict() for t in ts], "nan": float("nan")}, direct)
+    emit_json({"mass_ratio": 2.0, "tongues": ts, "nan": float("nan")}, nested)
+    assert nested.getvalue() == direct.getvalue()
+    assert json.loads(nested.getvalue())["nan"] is None

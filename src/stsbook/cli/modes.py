@@ -57,7 +57,7 @@ def _run(args):
                         f"range; they are not compared with the tongues")
         out["amplitude_ratio"] = args.amplitude
         out["variant"] = args.variant
-        out["tongues"] = {plane: [h.as_dict() for h in hs] for plane, hs in hits.items()}
+        out["tongues"] = hits
     if args.json:
         emit_json(out)
         return 0

@@ -85,18 +85,22 @@ def _default(o):
 
 
 def clean_json(obj):
-    """Replace non-finite floats by None so that the output is strict JSON.
+    """Replace non-finite floats by None so that the output is strict JSON; results by their ``as_dict()``.
 
     Parameters
     ----------
     obj : object
-        Nested dicts, lists, tuples and numbers.
+        Nested dicts, lists, tuples, numbers and results (:class:`stsbook.results.Result`, or
+        anything with ``as_dict()``).
 
     Returns
     -------
     object
-        The same structure (tuples become lists) with NaN and infinities replaced by ``None``.
+        The same structure (tuples become lists, a result its ``as_dict()``) with NaN and
+        infinities replaced by ``None``.
     """
+    if hasattr(obj, "as_dict"):
+        return clean_json(obj.as_dict())
     if isinstance(obj, dict):
         return {k: clean_json(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
@@ -113,7 +117,8 @@ def emit_json(obj, stream=None):
     ----------
     obj : dict
         The output, typically a result's ``as_dict()`` with the echoed inputs; numpy scalars and
-        arrays are converted.
+        arrays are converted, and a result anywhere inside (``{"tongues": [t1, t2]}``) is
+        written as its ``as_dict()``.
     stream : file, optional
         Where to write (default ``sys.stdout``).
     """

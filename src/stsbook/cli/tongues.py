@@ -39,8 +39,7 @@ def _run(args):
                 bar.update(1)
     if args.json:
         emit_json({"mass_ratio": args.mass_ratio, "amplitude_ratio": args.amplitude,
-                   "variant": args.variant,
-                   "tongues": [t.as_dict() for t in ts]})
+                   "variant": args.variant, "tongues": ts})
         return 0
     print(f"ms/mt = {args.mass_ratio:g}, A0/lc = {args.amplitude:g} ({args.variant})")
     print(f"{'n':>3} {'Omega_low':>22} {'Omega_high':>22} {'width':>12}  trace inside")
