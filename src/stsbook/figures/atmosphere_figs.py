@@ -18,11 +18,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.environment import atmosphere as A
 from stsbook.environment import forced_roll as F
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 
 __all__ = ["fig_atmosphere_density", "fig_atmosphere_forces", "fig_roll_forcing_harmonics",
            "fig4_forced_resonance", "fig4_speedup", "draw_fig4_case", "USSA_PRINTED"]
@@ -30,10 +30,6 @@ __all__ = ["fig_atmosphere_density", "fig_atmosphere_forces", "fig_roll_forcing_
 #: US Standard Atmosphere 1976, printed Table I densities (kg/m^3), for comparison only.
 USSA_PRINTED = {100e3: 5.604e-7, 110e3: 9.708e-8, 120e3: 2.222e-8, 130e3: 8.152e-9,
                 150e3: 2.076e-9, 200e3: 2.541e-10, 250e3: 6.073e-11, 300e3: 1.916e-11}
-
-
-def _new(figsize):
-    return Figure(figsize=figsize, layout="constrained")
 
 
 @figure("atmosphere-density", phone="rows")
@@ -51,7 +47,7 @@ def fig_atmosphere_density(model=A.PAPER_DRAG):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((6.0, 4.0))
+    fig = new_figure((6.0, 4.0))
     ax = fig.add_subplot()
     h = np.linspace(100e3, 300e3, 401)
     ax.semilogx(A.density(h), h / 1e3, label="USSA 1976 (ussa1976 package)")
@@ -83,7 +79,7 @@ def fig_atmosphere_forces(model=A.PAPER_DRAG, inclinations=(0.0, 28.5, 57.0, 90.
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((9.0, 3.4))
+    fig = new_figure((9.0, 3.4))
     ax_w, ax_z, ax_y = fig.subplots(1, 3)
     tau = np.linspace(0, 2 * np.pi, 181)
     r = model.shuttle_radius - model.tether_length_m
@@ -125,7 +121,7 @@ def fig_roll_forcing_harmonics(model=A.PAPER_DRAG, harmonics=8, diurnal=0.3):
     cases = [("spherical, co-rotating", model),
              ("oblate Earth (WGS 84)", model.with_(oblate=True)),
              (f"day-night bulge ε = {diurnal:g}", model.with_(diurnal_amplitude=diurnal))]
-    fig = _new((6.4, 3.8))
+    fig = new_figure((6.4, 3.8))
     ax = fig.add_subplot()
     k = np.arange(harmonics + 1)
     width = 0.27
@@ -194,7 +190,7 @@ def fig4_forced_resonance(model=A.PAPER_DRAG, normalisation="dynamics", u0=0.0,
         For a roll-stable case or an argument out of range
         (:func:`stsbook.environment.forced_roll.fig4_case`).
     """
-    fig = _new((9.0, 3.6))
+    fig = new_figure((9.0, 3.6))
     axes = fig.subplots(1, len(cases), squeeze=False)[0]
     for ax, (amp, orbits) in zip(axes, cases):
         c = F.fig4_case(4.0, 0.01, amp, orbits=orbits, model=model, normalisation=normalisation, u0=u0)
@@ -223,7 +219,7 @@ def fig4_speedup(model=A.PAPER_DRAG, amplitude_ratio=0.2, orbits=40):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((9.0, 3.6))
+    fig = new_figure((9.0, 3.6))
     ax_a, ax_u = fig.subplots(1, 2)
     thresholds = np.logspace(-1, 3, 41)
     for norm in F.NORMALISATIONS:

@@ -7,13 +7,13 @@ along the paper's in-plane response).
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.consistent import chart as _cc
 from stsbook.consistent import modal as _modal
 from stsbook.consistent import roll as _cr
 from stsbook.consistent import variational as _va
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 from stsbook.figures.stability_figs import CMAP, EFOLD_LOG_RANGE, draw_no_response
 
 __all__ = ["CHART_CASES", "fig_consistent_charts", "fig_consistent_pumping", "fig_consistent_validation",
@@ -31,10 +31,6 @@ _LINES = (("consistent, Ref. 4", "consistent", "controlled", "ref4", "C0", "-"),
           ("consistent, constant length", "consistent", "constant", "ref4", "C3", "-"),
           ("paper's in-plane model, Ref. 4", "paper-feedback", "controlled", "ref4", "C0", ":"),
           ("paper's in-plane model, constant length", "paper-feedback", "constant", "ref4", "C3", ":"))
-
-
-def _new(figsize):
-    return Figure(figsize=figsize, layout="constrained")
 
 
 def _mesh(ax, x, chart):
@@ -88,7 +84,7 @@ def fig_consistent_charts(amplitude_ratio=0.01, n_omega=90, n_mu=60, mass_ratio_
     om4 = np.linspace(*window4, int(n_omega))
     om2 = 2.0 + 1e-6 * np.linspace(*window2_ppm, int(n_omega))
     edge_mu = np.linspace(*mass_ratio_range, int(edge_points))
-    fig = _new(figsize)
+    fig = new_figure(figsize)
     axes = fig.subplots(2, len(CHART_CASES), sharey=True)
     mesh, any_grey = None, False
     for col, (title, model, length, law) in enumerate(CHART_CASES):
@@ -163,7 +159,7 @@ def fig_consistent_pumping(mass_ratios=(0.01, 2.0), omega_range=(0.5, 6.0), n=40
     """
     omega = np.linspace(*omega_range, int(n))
     omega = omega[np.abs(omega - np.sqrt(3.0)) > 1e-3]
-    fig = _new(figsize)
+    fig = new_figure(figsize)
     axes = fig.subplots(1, len(mass_ratios), sharey=True)
     for ax, mu in zip(np.atleast_1d(axes), mass_ratios):
         _pumping_axes(ax, mu, omega)
@@ -193,7 +189,7 @@ def fig_consistent_pumping_frame(mass_ratio, *, omega_range=(0.5, 6.0), n=300, f
     """
     omega = np.linspace(*omega_range, int(n))
     omega = omega[np.abs(omega - np.sqrt(3.0)) > 1e-3]
-    fig = _new(figsize)
+    fig = new_figure(figsize)
     ax = fig.subplots()
     _pumping_axes(ax, mass_ratio, omega)
     ax.set_ylabel(r"$B_{\rm eff}/B_0$")
@@ -227,7 +223,7 @@ def fig_consistent_validation(omega=4.0, mass_ratio=0.01, amplitudes=(0.02, 0.01
         Built without pyplot (registered: fitted to the book's column).
     """
     amps = np.asarray(amplitudes, dtype=float)
-    fig = _new(figsize)
+    fig = new_figure(figsize)
     ax = fig.subplots()
     for (model, first), law, mk in ((("consistent", "consistent"), "ref4", "o-"),
                                     (("consistent", "consistent"), "rupp", "s-"),
@@ -269,7 +265,7 @@ def fig_consistent_modes(mass_ratios=None, modes=(2, 3), figsize=(9.0, 3.6)):
     """
     mus = np.geomspace(1e-3, 1e2, 26) if mass_ratios is None else np.asarray(mass_ratios, float)
     rows = {mu: _modal.mode_moments(mu, count=max(modes)) for mu in mus}
-    fig = _new(figsize)
+    fig = new_figure(figsize)
     axes = fig.subplots(1, len(modes), sharey=True)
     for ax, k in zip(np.atleast_1d(axes), modes):
         r = [rows[mu][k - 1] for mu in mus]

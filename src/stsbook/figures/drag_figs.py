@@ -19,7 +19,6 @@ import math
 
 import numpy as np
 from matplotlib.colors import SymLogNorm, TwoSlopeNorm
-from matplotlib.figure import Figure
 from matplotlib.ticker import LogLocator, NullLocator
 
 from stsbook.environment import drag_roll
@@ -27,6 +26,7 @@ from stsbook.environment.drag import PAPER_DRAG
 from stsbook.environment.equilibrium import drag_equilibrium
 from stsbook.environment.sweeps import load_sweeps
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 
 __all__ = [
     "fig_drag_damping_growth",
@@ -40,10 +40,6 @@ __all__ = [
 ]
 
 PAPER_POINTS = ((2.0, 0.01), (0.01, 0.01), (2.0, 0.2), (0.01, 0.2))
-
-
-def _new(figsize):
-    return Figure(figsize=figsize, layout="constrained")
 
 
 @figure("drag-tilt-orbit", phone="rows")
@@ -62,7 +58,7 @@ def fig_drag_tilt_orbit(model=PAPER_DRAG, mass_ratios=(2.0, 0.01)):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((9.0, 3.4))
+    fig = new_figure((9.0, 3.4))
     axes = fig.subplots(1, len(mass_ratios), squeeze=False)[0]
     for ax, mu in zip(axes, mass_ratios):
         eq = drag_equilibrium(mu, model=model)
@@ -102,7 +98,7 @@ def fig_drag_damping_growth(sweeps=None, amplitudes=(0.005, 0.01, 0.05, 0.2)):
     mus = s["grids"]["mass_ratio"]
     amps = s["grids"]["amplitude_ratio"]
     v = s["vs_mass_ratio"]
-    fig = _new((9.0, 3.6))
+    fig = new_figure((9.0, 3.6))
     ax, ax_t = fig.subplots(1, 2)
     ax.loglog(mus, v["roll_damping_per_radian"], "k-", lw=2, label="roll damping by drag")
     free = s["net"]["omega4"]["growth_drag_free"]
@@ -147,7 +143,7 @@ def fig_drag_detuned_tongues(sweeps=None, which=0):
     t = s["tongues"][which]
     om, mus = s["grids"]["omega_tongue"], s["grids"]["mass_ratio"]
     v = s["vs_mass_ratio"]
-    fig = _new((9.0, 3.8))
+    fig = new_figure((9.0, 3.8))
     axes = fig.subplots(1, 2, sharey=True)
     vmax = float(np.nanmax(t["growth_drag_free"]))
     norm = TwoSlopeNorm(vmin=-vmax, vcenter=0.0, vmax=vmax)
@@ -183,7 +179,7 @@ def fig_drag_net_growth(sweeps=None):
     """
     s = load_sweeps() if sweeps is None else sweeps
     mus, amps = s["grids"]["mass_ratio"], s["grids"]["amplitude_ratio"]
-    fig = _new((9.0, 3.8))
+    fig = new_figure((9.0, 3.8))
     axes = fig.subplots(1, 2, sharey=True)
     for ax, key, title in zip(axes, ("omega4", "peak"), (r"at $\Omega = 4$", "at the tongue peak")):
         g = s["net"][key]["growth"]
@@ -226,7 +222,7 @@ def fig_drag_fig2_chart(sweeps=None):
     """
     s = load_sweeps() if sweeps is None else sweeps
     om, mus = s["grids"]["omega_fig2"], s["grids"]["mass_ratio"]
-    fig = _new((9.0, 5.2))
+    fig = new_figure((9.0, 5.2))
     axes = fig.subplots(2, 2, sharex=True, sharey=True)
     for row, f in zip(axes, s["fig2"]):
         for ax, key, title in zip(row, ("unstable_drag_free", "unstable"), ("without drag", "with drag")):
@@ -309,7 +305,7 @@ def fig4_drag(model=PAPER_DRAG, cases=((0.2, 12), (0.01, 400))):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((9.0, 3.6))
+    fig = new_figure((9.0, 3.6))
     axes = fig.subplots(1, len(cases), squeeze=False)[0]
     for ax, (a, n) in zip(axes, cases):
         c = drag_roll.fig4_drag(4.0, 0.01, a, orbits=n, model=model)

@@ -12,17 +12,12 @@ Registered names (``stsbook figures --list``):
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle
 
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 
 __all__ = ["fig1_geometry", "fig_mode_shape"]
-
-
-def _new(figsize, **kw):
-    fig = Figure(figsize=figsize, layout="constrained", **kw)
-    return fig
 
 
 # --------------------------------------------------------------------------- Fig. 1
@@ -51,7 +46,7 @@ def fig1_geometry(theta_deg=25.0, phi_deg=20.0, amplitude=0.12):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((9.0, 4.4))
+    fig = new_figure((9.0, 4.4))
     ax_e, ax_l, ax_r = fig.subplots(1, 3, width_ratios=[1.0, 1.25, 1.0])
 
     # (a) orbit around the Earth
@@ -148,7 +143,7 @@ def fig_mode_shape(phases=8):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((6.4, 3.0))
+    fig = new_figure((6.4, 3.0))
     ax = fig.subplots()
     x = np.linspace(0, 1, 200)
     cmap = __import__("matplotlib").colormaps["coolwarm"]

@@ -11,9 +11,9 @@ Registered name (``stsbook figures``):
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 from stsbook.physical import orbits_to_days
 from stsbook.roll.floquet import floquet_roll
 from stsbook.roll.historical import historical_trace
@@ -54,7 +54,7 @@ def fig_float32_trace(single=None, double=None, census=None, *, omega=2.0, mass_
     double = double or historical_trace(omega, mass_ratio, amplitude_ratio, steps=steps, dtype="float64")
     census = census or historical_trace(omega, np.linspace(0.0, 3.0, 13), amplitude_ratio, steps=steps[steps >= 128])
     true = floquet_roll(omega, mass_ratio, amplitude_ratio).trace_minus_2
-    fig = Figure(figsize=(9.5, 3.8), layout="constrained")
+    fig = new_figure((9.5, 3.8))
     ax, bx = fig.subplots(1, 2)
     lin = 1e-13
     ax.plot(double.steps, double.trace_minus_2, "C0.-", lw=1, label="float64 RK4")

@@ -16,7 +16,6 @@ Their sliders live in :mod:`stsbook.explorers.inplane` (which draws with :func:`
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.inplane.chart import critical_amplitude, growth_scan, inplane_chart
 from stsbook.inplane.floquet import floquet_inplane
@@ -24,6 +23,7 @@ from stsbook.inplane.forced import forced_amplitudes
 from stsbook.inplane import resonances as rs
 from stsbook.inplane.control import ref4_law, rupp_law, stiffness_only_law
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 
 __all__ = ["LAW_FACTORIES", "fig_inplane_chart", "fig_inplane_critical_amplitude",
            "fig_inplane_forced_response", "fig_inplane_multipliers", "fig_inplane_scan", "draw_multipliers"]
@@ -35,10 +35,6 @@ LAW_FACTORIES = {
     "Rupp (Ref. 2 form)": rupp_law,
     "LQR (Ref. 4 form)": ref4_law,
 }
-
-
-def _new(figsize):
-    return Figure(figsize=figsize, layout="constrained")
 
 
 def _family_points(mass_ratios, factory, orders=(1, 2), omega_max=8.0, min_frequency=0.2):
@@ -86,7 +82,7 @@ def fig_inplane_chart(amplitude_ratio=0.05, omega_range=(0.5, 7.0), mass_range=(
     laws = laws or LAW_FACTORIES
     om = np.linspace(*omega_range, n_omega)
     mus = np.linspace(*mass_range, n_mass)
-    fig = _new((4.2 * len(laws), 3.8))
+    fig = new_figure((4.2 * len(laws), 3.8))
     axes = np.atleast_1d(fig.subplots(1, len(laws), sharey=True))
     for ax, (title, factory) in zip(axes, laws.items()):
         ch = inplane_chart(om, mus, amplitude_ratio, law=factory, steps=steps)
@@ -144,7 +140,7 @@ def fig_inplane_critical_amplitude(mass_ratios=(0.01, 0.5, 2.0), omega_range=(0.
         Built without pyplot (registered: fitted to the book's column).
     """
     om = np.linspace(*omega_range, n_omega)
-    fig = _new((6.4, 3.8))
+    fig = new_figure((6.4, 3.8))
     ax = fig.add_subplot()
     for law, ls in (("ref4", "-"), ("rupp", "--")):
         OM, MU = np.meshgrid(om, np.asarray(mass_ratios, float))
@@ -194,7 +190,7 @@ def fig_inplane_forced_response(mass_ratios=(0.01, 2.0), amplitude_ratio=0.01, o
         Built without pyplot (registered: fitted to the book's column).
     """
     om = np.linspace(*omega_range, n_omega)
-    fig = _new((7.0, 3.6))
+    fig = new_figure((7.0, 3.6))
     ax_t, ax_e = fig.subplots(1, 2)
     for i, mu in enumerate(mass_ratios):
         e, th = forced_amplitudes(om, mu, amplitude_ratio, law=law, steps=steps)
@@ -262,7 +258,7 @@ def fig_inplane_multipliers(omega=5.3, mass_ratio=0.0, amplitude_ratios=(0.0, 0.
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((3.2 * len(amplitude_ratios), 3.3))
+    fig = new_figure((3.2 * len(amplitude_ratios), 3.3))
     axes = np.atleast_1d(fig.subplots(1, len(amplitude_ratios)))
     for ax, a in zip(axes, amplitude_ratios):
         r = floquet_inplane(omega, mass_ratio, a, law=law)
@@ -290,7 +286,7 @@ def fig_inplane_scan(mass_ratio, amplitude_ratio, *, n=300, steps=128):
         Built without pyplot (registered: fitted to the book's column).
     """
     om, g = growth_scan(mass_ratio, amplitude_ratio, laws=LAW_FACTORIES, n=n, steps=steps)
-    fig = _new((6.4, 3.4))
+    fig = new_figure((6.4, 3.4))
     ax = fig.add_subplot()
     for i, (name, y) in enumerate(g.items()):
         ax.plot(om, y, color=f"C{i}", label=name)

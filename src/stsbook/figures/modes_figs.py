@@ -19,7 +19,6 @@ from __future__ import annotations
 import functools
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.inplane import control
 from stsbook.tether import mode_tongues as mt
@@ -27,6 +26,7 @@ from stsbook.tether import mode_frequencies as md
 from stsbook import validation as _v
 from stsbook.roll.chart import stability_chart
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 from stsbook.roll.tongues import tongue, tongue_curves
 
 __all__ = ["fig_modes_frequency_curves", "fig_tether_mode_shapes", "fig_modes_on_fig2",
@@ -36,10 +36,6 @@ __all__ = ["fig_modes_frequency_curves", "fig_tether_mode_shapes", "fig_modes_on
 EFOLD_LOG_RANGE = (-1.0, 7.0)
 _PLANE_STYLE = {"in_plane": dict(ls="-", lw=1.4), "out_of_plane": dict(ls="--", lw=1.1)}
 _PLANE_LABEL = {"in_plane": "in plane", "out_of_plane": "out of plane"}
-
-
-def _new(figsize):
-    return Figure(figsize=figsize, layout="constrained")
 
 
 @functools.lru_cache(maxsize=64)
@@ -98,7 +94,7 @@ def fig_modes_frequency_curves(mass_range=(1e-3, 1e3), n=61, count=5, marks=(0.0
         Built without pyplot (registered: fitted to the book's column).
     """
     mus = np.geomspace(mass_range[0], mass_range[1], int(n))
-    fig = _new((7.0, 4.6))
+    fig = new_figure((7.0, 4.6))
     ax = fig.subplots()
     for plane in ("in_plane", "out_of_plane"):
         om = _mode_curves(mus, count, plane)
@@ -145,7 +141,7 @@ def fig_tether_mode_shapes(mass_ratios=(0.01, 2.0), count=4):
         Built without pyplot (registered: fitted to the book's column).
     """
     s = np.linspace(0, 1, 301)
-    fig = _new((4.0 * len(mass_ratios), 3.2))
+    fig = new_figure((4.0 * len(mass_ratios), 3.2))
     axes = np.atleast_1d(fig.subplots(1, len(mass_ratios), sharey=True))
     for ax, mu in zip(axes, mass_ratios):
         m = md.tether_modes(mu, count=count)
@@ -225,7 +221,7 @@ def fig_modes_on_fig2(amplitude_ratio=0.01, variant="consistent", omega_range=(0
                                     np.linspace(np.min(lo), np.max(hi), 40)]))
     zchart = stability_chart(zom, mass_ratio=zmu, amplitude_ratio=amp, variant=variant)
 
-    fig = _new((10.0, 4.4))
+    fig = new_figure((10.0, 4.4))
     ax_a, ax_b = fig.subplots(1, 2, width_ratios=[2.0, 1.0])
     mesh = _efold_mesh(ax_a, chart)
     _efold_mesh(ax_b, zchart)
@@ -284,7 +280,7 @@ def fig_modes_principal_tongue(amplitudes=(0.01, 0.05, 0.1, 0.15, 0.2, 0.3), mas
         Built without pyplot (registered: fitted to the book's column).
     """
     mus = np.linspace(*mass_range, int(n))
-    fig = _new((6.6, 4.4))
+    fig = new_figure((6.6, 4.4))
     ax = fig.subplots()
     from matplotlib import colormaps
 
@@ -336,7 +332,7 @@ def fig_modes_critical_amplitude(mass_range=(1e-3, 3.0), n=25, marks=(0.01, 2.0)
         Built without pyplot (registered: fitted to the book's column).
     """
     mus = np.geomspace(mass_range[0], mass_range[1], int(n))
-    fig = _new((6.4, 4.0))
+    fig = new_figure((6.4, 4.0))
     ax = fig.subplots()
     cases = (("in_plane", "consistent", "k-", "in plane, Eqs. 19-21"),
              ("out_of_plane", "consistent", "k--", "out of plane, Eqs. 19-21"),
@@ -395,7 +391,7 @@ def fig_modes_on_inplane_chart(amplitude_ratio=0.2, omega_range=(0.75, 10.0), ma
     laws = laws or {"Ref. 4 (LQR)": "ref4", "stiffness only (undamped)": control.stiffness_only_law}
     om = np.linspace(*omega_range, int(n_omega))
     mus = np.linspace(*mass_range, int(n_mass))
-    fig = _new((4.6 * len(laws), 3.9))
+    fig = new_figure((4.6 * len(laws), 3.9))
     axes = np.atleast_1d(fig.subplots(1, len(laws), sharey=True))
     curve_mu = np.linspace(*mass_range, 31)
     for ax, (title, law) in zip(axes, laws.items()):
@@ -435,7 +431,7 @@ def fig_modes_frame(mass_ratio, amplitude_ratio=0.2, *, count=4):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((8.6, 3.4))
+    fig = new_figure((8.6, 3.4))
     ax_s, ax_w = fig.subplots(1, 2, width_ratios=[1.0, 1.3])
     m = md.tether_modes(mass_ratio, count=count)
     s = np.linspace(0, 1, 201)

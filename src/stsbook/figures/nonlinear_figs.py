@@ -17,18 +17,14 @@ defaults with the numerics (:mod:`stsbook.model.dynamics_checks`, :mod:`stsbook.
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.model import dynamics as dy
 from stsbook.model.dynamics_checks import jacobi_run, small_amplitude_runs
 from stsbook.model.roll_drive import roll_drive
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 
 __all__ = ["fig_nonlinear_vs_linear", "fig_nonlinear_roll_drive", "fig_nonlinear_jacobi"]
-
-
-def _new(figsize):
-    return Figure(figsize=figsize, layout="constrained")
 
 
 @figure("nonlinear-vs-linear", phone="columns")
@@ -47,7 +43,7 @@ def fig_nonlinear_vs_linear(runs=None):
         Built without pyplot (registered: fitted to the book's column).
     """
     runs = runs or small_amplitude_runs()
-    fig = _new((9.0, 5.2))
+    fig = new_figure((9.0, 5.2))
     axes = fig.subplots(2, 3, sharex=True)
     names = (("eps", r"$\epsilon = (l - l_c)/l_c$"), ("theta", r"pitch $\theta$ (rad)"),
              ("phi", r"roll $\phi$ (rad)"))
@@ -94,7 +90,7 @@ def fig_nonlinear_roll_drive(drives=None):
         drives = {rf"$\Omega = {om:g}$": roll_drive(om, 0.01, 0.2, phi0=np.radians(1.0), orbits=15,
                                                        samples_per_orbit=60)
                   for om in (4.0, 3.72)}
-    fig = _new((9.0, 6.0))
+    fig = new_figure((9.0, 6.0))
     axes = fig.subplots(2, 2, sharex=True).ravel()
     for k, (label, d) in enumerate(drives.items()):
         r, b = d.run, d.baseline
@@ -142,7 +138,7 @@ def fig_nonlinear_jacobi(sim=None):
     """
     sim = sim or jacobi_run()
     h = dy.jacobi(sim)
-    fig = _new((9.0, 3.2))
+    fig = new_figure((9.0, 3.2))
     a1, a2 = fig.subplots(1, 2)
     a1.plot(sim.orbits, np.degrees(sim.theta), label=r"pitch $\theta$")
     a1.plot(sim.orbits, np.degrees(sim.phi), label=r"roll $\phi$")
@@ -182,7 +178,7 @@ def fig_nonlinear_roll_lock(study=None, cases=None):
     study = study or rl.load_study()
     p = study["parameters"]
     edge = np.degrees(rl.detuning_amplitude(p["omega"], p["mass_ratio"], p["amplitude_ratio"]))
-    fig = _new((6.6, 7.6))  # stacked: each panel's legend at its right, readable in the column
+    fig = new_figure((6.6, 7.6))  # stacked: each panel's legend at its right, readable in the column
     axes = fig.subplots(2, 1, sharex=True, sharey=True)
     names = [n for n in dict.fromkeys(c.name for c in study["cases"] if c.model != "roll only")]
     for ax, model in zip(axes, ("paper", "consistent")):

@@ -14,9 +14,9 @@ from __future__ import annotations
 import io
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 from stsbook.roll.simulation import simulate
 
 __all__ = ["fig3_roll_divergence", "draw_roll_history", "to_png"]
@@ -40,11 +40,6 @@ def to_png(fig, dpi=80):
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     return buf.getvalue()
-
-
-def _new(figsize, **kw):
-    fig = Figure(figsize=figsize, layout="constrained", **kw)
-    return fig
 
 
 # --------------------------------------------------------------------------- Fig. 3
@@ -124,7 +119,7 @@ def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orb
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new(figsize)
+    fig = new_figure(figsize)
     axes = fig.subplots(2, len(amplitudes), squeeze=False, sharex="col")
     runs = np.broadcast_to(np.asarray(orbits, dtype=float), (len(amplitudes),))
     for j, amp in enumerate(amplitudes):

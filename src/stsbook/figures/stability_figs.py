@@ -15,11 +15,11 @@ Registered names (``stsbook figures --list``):
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook import validation as _v
 from stsbook.roll.chart import stability_chart
 from stsbook.figures import figure
+from stsbook.figures.style import new_figure
 from stsbook.roll.mathieu import characteristic_curves
 from stsbook.roll.equation import mathieu_parameters
 from stsbook.roll.tongues import tongue, tongue_curves
@@ -60,11 +60,6 @@ def draw_no_response(ax, x, y, mask):
         return None
     return ax.pcolormesh(x, y, np.ma.masked_where(~mask, np.ones(mask.shape)), shading="nearest",
                          cmap=ListedColormap([NO_RESPONSE_COLOUR]), vmin=0.0, vmax=1.0, rasterized=True)
-
-
-def _new(figsize, **kw):
-    fig = Figure(figsize=figsize, layout="constrained", **kw)
-    return fig
 
 
 # --------------------------------------------------------------------------- Ince-Strutt
@@ -110,7 +105,7 @@ def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="c
         For an unknown ``variant``.
     """
     _v.check_variant(variant)
-    fig = _new((9.0, 4.2) if zoom else (5.5, 4.2))
+    fig = new_figure((9.0, 4.2) if zoom else (5.5, 4.2))
     axes = fig.subplots(1, 2 if zoom else 1, squeeze=False)[0]
     qs, an, bn = characteristic_curves(float(q_max), int(orders), 121)
     omegas = np.geomspace(0.6, 12, 800)
@@ -276,7 +271,7 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
     chart_c = stability_chart(np.linspace(*w2, int(n)), mass_ratio=mus, amplitude_ratio=amp,
                               variant=variant)
 
-    fig = _new(figsize)
+    fig = new_figure(figsize)
     ax_a, ax_b, ax_c = fig.subplots(1, 3, width_ratios=[2.2, 1.0, 1.0])
     mesh = _efold_mesh(ax_a, chart_a)
     _efold_mesh(ax_b, chart_b)
@@ -340,7 +335,7 @@ def fig_tongue_widths(mass_ratio=2.0, amplitude_ratios=(0.01, 0.2), orders=range
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((6.0, 3.8))
+    fig = new_figure((6.0, 3.8))
     ax = fig.subplots()
     orders = list(orders)
     for i, amp in enumerate(amplitude_ratios):
@@ -394,7 +389,7 @@ def fig_efolding_vs_mass(omegas=(4.0, 2.0), mass_ratios=None, amplitude_ratio=0.
     if mass_ratios is None:
         mass_ratios = np.geomspace(0.01, 10, 60)
     mus = np.asarray(mass_ratios, dtype=float)
-    fig = _new((9.0, 3.6))
+    fig = new_figure((9.0, 3.6))
     axes = fig.subplots(1, len(omegas), squeeze=False)[0]
     styles = {"consistent": "-", "printed-eq23": "--"}
     for ax, om in zip(axes, omegas):

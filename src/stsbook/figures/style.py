@@ -21,12 +21,15 @@ in (``@figure(name, phone="rows")``) gets a phone rendering: :func:`stack_panels
 panels, with their colorbars, legends and twin axes, into one column, in reading order by rows
 or by columns of the wide grid, and :func:`fit_to_column` fits it to the phone column; the data
 drawn are the wide figure's own (:mod:`stsbook.figures.web` serves both).
+
+Every figure module starts its figures with :func:`new_figure` (no pyplot, constrained layout).
 """
 from __future__ import annotations
 
 import re
 import warnings
 
+from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.text import Text
 from matplotlib.ticker import MaxNLocator
@@ -65,6 +68,27 @@ def max_width_inches(dpi, column_px=COLUMN_PX):
         ``column_px / dpi`` less the tight-bbox padding on both sides (and 0.02 in of margin).
     """
     return column_px / dpi - 2 * PAD_INCHES - 0.02
+
+
+def new_figure(figsize, **kw):
+    """An empty figure as every figure module starts one: built without pyplot, constrained layout.
+
+    Without pyplot the figure is not tracked by a figure manager, so explorers can build hundreds
+    of them without leaking memory; constrained layout lays out its grid of panels.
+
+    Parameters
+    ----------
+    figsize : tuple of float
+        Width and height in inches (before :func:`fit_to_column`).
+    **kw
+        Further keywords of :class:`matplotlib.figure.Figure` (e.g. ``dpi``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``Figure(figsize=figsize, layout="constrained", **kw)``.
+    """
+    return Figure(figsize=figsize, layout="constrained", **kw)
 
 
 def fit_to_column(fig, column_px=COLUMN_PX):

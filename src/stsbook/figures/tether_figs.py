@@ -20,10 +20,9 @@ orbit plane and out of it.
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from stsbook.figures import figure
-from stsbook.figures.style import fit_to_column
+from stsbook.figures.style import fit_to_column, new_figure
 from stsbook.tether import chain_theory as th
 from stsbook.tether.chain import make_chain
 from stsbook.tether.chain_modes import chain_modes
@@ -35,10 +34,6 @@ __all__ = ["fig_tether_amplitude_limits", "fig_tether_chain_shapes", "fig_tether
            "chain_animation"]
 
 _COLORS = {0.01: "C3", 0.1: "C1", 0.5: "C2", 2.0: "C0"}
-
-
-def _new(figsize):
-    return Figure(figsize=figsize, layout="constrained")
 
 
 def _color(mu):
@@ -63,7 +58,7 @@ def fig_tether_amplitude_limits(mass_ratios=None, beads=40):
     """
     mus = np.geomspace(1e-3, 10.0, 25) if mass_ratios is None else np.asarray(mass_ratios)
     lim = [th.amplitude_limits(float(mu), beads=beads) for mu in mus]
-    fig = _new((7.0, 4.2))
+    fig = new_figure((7.0, 4.2))
     ax = fig.add_subplot()
     inext = np.array([x.inextensible_limit for x in lim])
     crit = np.array([x.eq19_critical for x in lim])
@@ -102,7 +97,7 @@ def fig_tether_chain_shapes(mass_ratios=(0.01, 0.1, 2.0), amplitude_ratio=0.05, 
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((7.0, 3.4))
+    fig = new_figure((7.0, 3.4))
     ax = fig.add_subplot()
     for mu in mass_ratios:
         c = make_chain(mu, beads=beads)
@@ -137,7 +132,7 @@ def fig_tether_convergence(mass_ratio=0.01, beads=(5, 10, 20, 40, 80, 160)):
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
-    fig = _new((6.4, 3.8))
+    fig = new_figure((6.4, 3.8))
     ax = fig.add_subplot()
     n = np.asarray(beads, dtype=float)
     for plane, ls in (("in_plane", "-"), ("out_of_plane", "--")):
@@ -209,7 +204,7 @@ def fig_tether_free_roll(data=None, mass_ratios=(0.01, 2.0)):
         Built without pyplot (registered: fitted to the book's column).
     """
     data = data or th.load_sweeps()
-    fig = _new((9.5, 3.8))
+    fig = new_figure((9.5, 3.8))
     axes = fig.subplots(1, len(mass_ratios))
     for ax, mu in zip(np.atleast_1d(axes), mass_ratios):
         recs = [r for r in data["free"] if r["mass_ratio"] == mu and r["law"] == "constant"]
@@ -236,7 +231,7 @@ def fig_tether_sine_parts(data=None):
         Built without pyplot (registered: fitted to the book's column).
     """
     data = data or th.load_sweeps()
-    fig = _new((9.5, 3.8))
+    fig = new_figure((9.5, 3.8))
     axes = fig.subplots(1, 2, sharey=True)
     styles = {"sine": ("k-", "sin(pi x/l)"), "sine-flexible": ("C0-", "flexible part"),
               "sine-pitch": ("C1-", "pitch part")}
@@ -274,7 +269,7 @@ def fig_tether_driven_growth(data=None):
         Built without pyplot (registered: fitted to the book's column).
     """
     data = data or th.load_sweeps()
-    fig = _new((9.5, 3.8))
+    fig = new_figure((9.5, 3.8))
     axes = fig.subplots(1, 2)
     mus = sorted({r["mass_ratio"] for r in data["driven"]})
     for mu in mus:
@@ -323,7 +318,7 @@ def fig_tether_driven_envelope(data=None, mass_ratio=0.01, amplitude_ratio=0.05)
     data = data or th.load_sweeps()
     rec = next(r for r in data["driven"] if r["mass_ratio"] == mass_ratio
                and r["amplitude_ratio"] == amplitude_ratio)
-    fig = _new((6.6, 3.8))
+    fig = new_figure((6.6, 3.8))
     ax = fig.add_subplot()
     draw_envelope(ax, rec, f"Attachment shaken at Omega = 4: ms/mt = {mass_ratio:g}, "
                            f"driven wave A0/lc = {amplitude_ratio:g}")
@@ -358,7 +353,7 @@ def chain_animation(run, frames=24, out_of_plane_scale=10.0, figsize=(6.4, 2.4),
     from matplotlib.animation import FuncAnimation
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
+    fig = new_figure(figsize, dpi=dpi)
     FigureCanvasAgg(fig)
     ax_in, ax_out = fig.subplots(1, 2, sharex=True)
     idx = np.linspace(0, run.tau.size - 1, frames).round().astype(int)
