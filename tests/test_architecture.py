@@ -387,7 +387,6 @@ def test_figure_builders_are_named_fig():
 #: draw onto axes, and why. The package's infrastructure (the registry in ``figures/__init__``,
 #: ``style``, ``web``) is not a figure module.
 FIGURE_HELPERS = {
-    "to_png",                                                    # PNG bytes of a figure
     "chain_animation",                                           # an animation, not a Figure
 }
 

@@ -15,7 +15,7 @@ import pytest
 from matplotlib.figure import Figure
 from scipy.special import mathieu_a, mathieu_b
 
-from stsbook.figures import load_all, roll_figs, stability_figs
+from stsbook.figures import load_all, roll_figs, stability_figs, web
 from stsbook.physical import PAPER_ALTITUDE_M, orbits_to_days
 from stsbook.roll.mathieu import tongue_width_asymptotic
 
@@ -34,7 +34,7 @@ def test_all_book_figures_registered():
 def test_cheap_figures_render_to_png(name):
     fig = load_all()[name]()
     assert isinstance(fig, Figure)
-    png = roll_figs.to_png(fig, dpi=40)
+    png = web.to_png(fig, dpi=40)
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 2000
 
 
@@ -117,3 +117,9 @@ def test_ince_strutt_marks_the_path_points():
     B = 6 * 0.2 / (math.pi * 1.03)
     want = sorted((2 * B / om, 16 / om**2) for om in (4.0, 2.0, 4.0 / 3.0))
     assert np.allclose(got, want, rtol=1e-12)
+
+
+def test_to_png_lives_in_web_and_roll_figs_keeps_an_alias():
+    # the explorers still import roll_figs.to_png; the alias goes once they import it from web
+    assert roll_figs.to_png is web.to_png
+    assert web.to_png.__module__ == "stsbook.figures.web"

@@ -11,7 +11,7 @@ from matplotlib.figure import Figure
 
 from stsbook.figures import load_all
 from stsbook.figures import tether_figs as TF
-from stsbook.figures.roll_figs import to_png
+from stsbook.figures.web import to_png
 from stsbook.tether.chain_theory import amplitude_limits, load_sweeps
 from stsbook.tether.mode_frequencies import tether_modes
 

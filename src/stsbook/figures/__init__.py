@@ -23,14 +23,14 @@ Modules:
   roll tongues)
 - ``nonlinear_figs``: Figures of the chapter "Beyond the paper: the nonlinear model"
   (:mod:`stsbook.model.dynamics`)
-- ``roll_figs``: The roll's time history: the paper's Fig. 3; :func:`~stsbook.figures.roll_figs.to_png`
+- ``roll_figs``: The roll's time history: the paper's Fig. 3
 - ``stability_figs``: Roll stability charts: the Ince-Strutt chart, the paper's Fig. 2, tongue
   widths, e-folding times
 - ``style``: One place for how the book's figures are sized for the web (issue 15)
 - ``tether_figs``: Figures of the chapter "A free tether" (the lumped-mass chain of
   :mod:`stsbook.tether.chain`)
 - ``web``: What a web page gets for a registered figure: its PNG, the phone PNG, their smallest
-  text
+  text; :func:`~stsbook.figures.web.to_png`
 """
 from __future__ import annotations
 

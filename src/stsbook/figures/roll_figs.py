@@ -2,8 +2,8 @@ r"""The roll's time history: the paper's Fig. 3 (Section V of Bainum, Diarra & K
 
 Every public figure function takes keyword arguments only, with defaults that draw the
 book's figure, and returns a :class:`matplotlib.figure.Figure` built without
-pyplot (so explorers can render hundreds of them without leaking memory); :func:`to_png`
-encodes one. Registered names (``stsbook figures --list``):
+pyplot (so explorers can render hundreds of them without leaking memory);
+:func:`stsbook.figures.web.to_png` encodes one. Registered names (``stsbook figures --list``):
 
 ========================  ====================================================
 ``fig3-roll-divergence``  Fig. 3: roll growth at Omega = 4 with the Floquet envelope
@@ -11,35 +11,16 @@ encodes one. Registered names (``stsbook figures --list``):
 """
 from __future__ import annotations
 
-import io
-
 import numpy as np
 
 from stsbook.figures import figure
 from stsbook.figures.style import new_figure
+# to_png moved to stsbook.figures.web; this alias keeps the explorers' imports working until they
+# import it from there
+from stsbook.figures.web import to_png
 from stsbook.roll.simulation import simulate
 
 __all__ = ["fig3_roll_divergence", "draw_roll_history", "to_png"]
-
-
-def to_png(fig, dpi=80):
-    """PNG bytes of a figure (used by the explorers and the tests).
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        Drawn as it is (no tight bounding box).
-    dpi : float
-        Resolution.
-
-    Returns
-    -------
-    bytes
-        The PNG file's bytes.
-    """
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    return buf.getvalue()
 
 
 # --------------------------------------------------------------------------- Fig. 3

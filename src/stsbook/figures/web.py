@@ -11,6 +11,8 @@ A notebook displays a registered figure (or glues it) through the figure's
   pixel of the phone column. ``book/_ext/phone_figures.py`` serves it to phones with a
   ``<picture>`` element, so each reader downloads one of the two.
 
+(:func:`to_png` is the plain encoding the explorers use: the figure at its own size.)
+
 Both PNGs carry, as the text chunk :data:`TEXT_KEY`, the height in image pixels of the
 smallest text the renderer drew (font size in points x dpi / 72), so a browser test can tell
 how tall that text stands on screen from the image's displayed width.
@@ -128,6 +130,26 @@ def png(fig, dpi=None, palette=False, tight=True):
     if canvas.sizes:
         data = with_text_chunk(data, TEXT_KEY, smallest_text_px(canvas.sizes, dpi))
     return data
+
+
+def to_png(fig, dpi=80):
+    """PNG bytes of a figure drawn at its own size (used by the explorers and the tests).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        Drawn as it is (no tight bounding box, no text record: see :func:`png` for the book's).
+    dpi : float
+        Resolution.
+
+    Returns
+    -------
+    bytes
+        The PNG file's bytes.
+    """
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    return buf.getvalue()
 
 
 def smallest_text_px(points, dpi):
