@@ -176,6 +176,8 @@ CASES = [
     ("stability_chart", rch.stability_chart, dict(omega=[4.0, 4.1], mass_ratio=[0.01], amplitude_ratio=0.01), TRIPLE),
     ("characteristic_value", ma.characteristic_value, dict(n=1, q=0.1), ("n",)),
     ("tongue_width_asymptotic", ma.tongue_width_asymptotic, dict(order=1, q=0.1), ("order",)),
+    ("ince_strutt_curves", ma.ince_strutt_curves, dict(q_max=0.5, orders=2, points=3),
+     ("q_max", "orders", "points")),
     # stsbook.model
     ("dynamics simulate", dy.simulate, dict(POINT, orbits=0.2, samples_per_orbit=20),
      TRIPLE + ("orbits", "samples_per_orbit", "rtol", "atol", "max_roll")),

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from scipy.special import mathieu_a, mathieu_b
 
-from stsbook.roll.mathieu import characteristic_value, discriminant
+from stsbook.roll.mathieu import CharacteristicCurves, characteristic_value, discriminant, ince_strutt_curves
 
 
 @pytest.mark.parametrize("n", range(0, 7))
@@ -71,3 +71,51 @@ def test_bad_arguments():
         characteristic_value(0, 0.1, "b")
     with pytest.raises(ValueError, match="which"):
         discriminant(1.0, 0.1, which="neither")
+
+
+def test_ince_strutt_curves_match_scipy():
+    """Every sample of the chart's edges is scipy's characteristic value (Cephes, not Hill's method)."""
+    curves = ince_strutt_curves(3.0, orders=5, points=13)
+    assert isinstance(curves, CharacteristicCurves) and curves.orders == 5
+    q = np.linspace(0.0, 3.0, 13)
+    np.testing.assert_array_equal(curves.q, q)
+    assert curves.a.shape == curves.b.shape == (6, 13)
+    for n in range(6):
+        np.testing.assert_allclose(curves.a[n], mathieu_a(n, q), rtol=1e-12, atol=1e-12)
+    assert np.isnan(curves.b[0]).all()                      # there is no b_0
+    for n in range(1, 6):
+        np.testing.assert_allclose(curves.b[n], mathieu_b(n, q), rtol=1e-12, atol=1e-12)
+
+
+def test_ince_strutt_curves_start_at_n_squared_and_bound_the_tongues():
+    # q = 0: a_n = b_n = n^2 (the free oscillator); q > 0: each tongue b_n < a_n is open, and the
+    # small-q series a_1 = 1 + q - q^2/8, b_1 = 1 - q - q^2/8 (Abramowitz & Stegun 20.2.25)
+    curves = ince_strutt_curves(0.06, orders=3, points=7)
+    n = np.arange(4)
+    np.testing.assert_allclose(curves.a[:, 0], n ** 2, atol=1e-13)
+    np.testing.assert_allclose(curves.b[1:, 0], n[1:] ** 2, atol=1e-13)
+    assert (curves.a[1:, 1:] > curves.b[1:, 1:]).all()
+    q = curves.q
+    np.testing.assert_allclose(curves.a[1], 1 + q - q ** 2 / 8 - q ** 3 / 64, atol=1e-7)
+    np.testing.assert_allclose(curves.b[1], 1 - q - q ** 2 / 8 + q ** 3 / 64, atol=1e-7)
+
+
+def test_ince_strutt_curves_are_read_only_and_speak_json():
+    import json
+
+    curves = ince_strutt_curves(1.0, orders=2, points=3)
+    with pytest.raises(ValueError):
+        curves.a[1, 1] = 0.0
+    d = curves.as_dict()
+    assert d["orders"] == 2 and d["q_max"] == 1.0 and d["b"][0] == [None, None, None]
+    assert d["a"][1][-1] == pytest.approx(mathieu_a(1, 1.0), rel=1e-12)
+    assert curves.as_dict(series=False) == {"orders": 2, "q_max": 1.0}
+    json.dumps(d, allow_nan=False)
+
+
+@pytest.mark.parametrize("kw,name", [(dict(q_max=0.0), "q_max"), (dict(q_max=float("nan")), "q_max"),
+                                     (dict(orders=0), "orders"), (dict(orders=2.5), "orders"),
+                                     (dict(points=1), "points")])
+def test_ince_strutt_curves_bad_arguments(kw, name):
+    with pytest.raises(ValueError, match=name):
+        ince_strutt_curves(**{"q_max": 1.0, **kw})

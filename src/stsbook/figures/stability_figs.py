@@ -2,7 +2,9 @@ r"""Roll stability charts: the Ince-Strutt chart, the paper's Fig. 2, tongue wid
 
 Every public function takes keyword arguments only, with defaults that draw the
 book's figure, and returns a :class:`matplotlib.figure.Figure` built without
-pyplot, or draws a :class:`stsbook.roll.chart.Chart` onto axes (:func:`draw_chart`).
+pyplot, or draws a result onto axes: a :class:`stsbook.roll.chart.Chart` (:func:`draw_chart`),
+the :class:`stsbook.roll.mathieu.CharacteristicCurves` of the Ince-Strutt chart
+(:func:`draw_ince_strutt`, :func:`draw_principal_tongue`).
 Registered names (``stsbook figures --list``):
 
 ========================  ====================================================
@@ -20,14 +22,15 @@ from stsbook import validation as _v
 from stsbook.roll.chart import stability_chart
 from stsbook.figures import figure
 from stsbook.figures.style import new_figure
-from stsbook.roll.mathieu import characteristic_curves
+from stsbook.roll.mathieu import ince_strutt_curves
 from stsbook.roll.equation import mathieu_parameters
 from stsbook.roll.tongues import tongue, tongue_curves
 from stsbook.physical import PAPER_ALTITUDE_M, orbits_to_days
 from stsbook.roll.mathieu import tongue_width_asymptotic
 
 __all__ = ["fig_ince_strutt", "fig2_stability_chart", "fig_tongue_widths", "fig_efolding_vs_mass",
-           "draw_chart", "draw_no_response", "EFOLD_LOG_RANGE", "NO_RESPONSE_COLOUR"]
+           "draw_chart", "draw_ince_strutt", "draw_no_response", "draw_principal_tongue",
+           "EFOLD_LOG_RANGE", "NO_RESPONSE_COLOUR"]
 
 #: Colour range of every e-folding map, log10(orbits): same colours in every frame.
 EFOLD_LOG_RANGE = (-1.0, 7.0)
@@ -67,6 +70,8 @@ def draw_no_response(ax, x, y, mask):
 
 #: (ms/mt, A0/lc) cases whose parameter path the Ince-Strutt chart draws.
 PATH_CASES = ((2.0, 0.01), (0.01, 0.01), (0.01, 0.2))
+#: Omega of the points marked on each path (the tongues n = 1, 2, 3)
+PATH_MARKS = (4.0, 2.0, 4.0 / 3.0)
 
 
 @figure("ince-strutt", phone="rows")
@@ -105,50 +110,84 @@ def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="c
         For an unknown ``variant``.
     """
     _v.check_variant(variant)
-    fig = new_figure((9.0, 4.2) if zoom else (5.5, 4.2))
-    axes = fig.subplots(1, 2 if zoom else 1, squeeze=False)[0]
-    qs, an, bn = characteristic_curves(float(q_max), int(orders), 121)
+    # numerics: the tongue edges of each panel, then each case's path and its marked points
+    panels = [(ince_strutt_curves(q_max, orders=orders, points=121), (-1.0, a_max))]
+    if zoom:
+        panels.append((ince_strutt_curves(0.06, orders=1, points=61), (0.85, 1.15)))
     omegas = np.geomspace(0.6, 12, 800)
-    for k, ax in enumerate(axes):
-        qm = q_max if k == 0 else 0.06
-        a_lo, a_hi = (-1.0, a_max) if k == 0 else (0.85, 1.15)
-        sel = qs <= qm * 1.05
-        if k == 1:
-            qz, az, bz = characteristic_curves(qm, 1, 61)
-            loc_a1, loc_b1 = az[1], bz[1]
-            ax.fill_between(qz, loc_b1, loc_a1, color="0.8", lw=0)
-            ax.plot(qz, loc_a1, "k-", lw=0.8)
-            ax.plot(qz, loc_b1, "k-", lw=0.8)
+    paths = [(mu, amp, mathieu_parameters(omegas, mu, amp, variant=variant),
+              [mathieu_parameters(om, mu, amp, variant=variant) for om in PATH_MARKS])
+             for mu, amp in cases]
+
+    fig = new_figure((9.0, 4.2) if zoom else (5.5, 4.2))
+    axes = fig.subplots(1, len(panels), squeeze=False)[0]
+    for k, (ax, (curves, (a_lo, a_hi))) in enumerate(zip(axes, panels)):
+        if k == 0:
+            draw_ince_strutt(ax, curves, a_range=(a_lo, a_hi))
         else:
-            ax.fill_between(qs, a_lo, an[0], color="0.8", lw=0)
-            for n in range(1, orders + 1):
-                ax.fill_between(qs[sel], bn[n][sel], an[n][sel], color="0.8", lw=0)
-                ax.plot(qs, an[n], "k-", lw=0.6)
-                ax.plot(qs, bn[n], "k--", lw=0.6)
-                if an[n][-1] < a_max:
-                    ax.text(q_max * 0.99, an[n][-1], f"$a_{n}$", fontsize=7, va="bottom",
-                            ha="right")
-            ax.plot(qs, an[0], "k-", lw=0.6)
-        for i, (mu, amp) in enumerate(cases):
-            a, q = mathieu_parameters(omegas, mu, amp, variant=variant)
+            draw_principal_tongue(ax, curves)
+        for i, (mu, amp, (a, q), marks) in enumerate(paths):
             ax.plot(q, a, color=f"C{i}", lw=1.4,
                     label=rf"$m_s/m_t={mu:g}$, $A_0/l_c={amp:g}$")
-            for om in (4.0, 2.0, 4.0 / 3.0):
-                aa, qq = mathieu_parameters(om, mu, amp, variant=variant)
+            for aa, qq in marks:
                 ax.plot(qq, aa, "o", color=f"C{i}", ms=4)
-        ax.set_xlim(0, qm)
+        ax.set_xlim(0, q_max if k == 0 else curves.q_max)
         ax.set_ylim(a_lo, a_hi)
         ax.set_xlabel("$q$")
         ax.set_ylabel("$a$")
         if k == 0:
             ax.set_title("Ince–Strutt chart; grey = unstable", fontsize=10)
-            for om in (4.0, 2.0, 4.0 / 3.0):
+            for om in PATH_MARKS:
                 if a_lo <= 16 / om ** 2 <= a_hi - 0.4:  # label only the levels the chart shows
                     ax.text(0.01, 16 / om ** 2 + 0.08, rf"$\Omega={om:.3g}$", fontsize=7)
             ax.legend(fontsize=7, loc="lower right")
         else:
             ax.set_title(r"zoom near $a = 1$ ($\Omega = 4$)", fontsize=10)
     return fig
+
+
+def draw_ince_strutt(ax, curves, *, a_range=(-1.0, 5.0)):
+    r"""Shade the instability tongues of :class:`~stsbook.roll.mathieu.CharacteristicCurves` (grey).
+
+    Grey: :math:`a < a_0(q)` and each tongue :math:`b_n(q) < a < a_n(q)`; lines: :math:`a_n`
+    solid, :math:`b_n` dashed, each :math:`a_n` labelled at the right edge when it ends below
+    the top of ``a_range``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    curves : stsbook.roll.mathieu.CharacteristicCurves
+        The edges (:func:`stsbook.roll.mathieu.ince_strutt_curves`).
+    a_range : (float, float)
+        Bottom of the shading below :math:`a_0` and top of the labelled levels; the axes'
+        limits are left to the caller.
+    """
+    qs, an, bn = curves.q, curves.a, curves.b
+    a_lo, a_hi = a_range
+    ax.fill_between(qs, a_lo, an[0], color="0.8", lw=0)
+    for n in range(1, curves.orders + 1):
+        ax.fill_between(qs, bn[n], an[n], color="0.8", lw=0)
+        ax.plot(qs, an[n], "k-", lw=0.6)
+        ax.plot(qs, bn[n], "k--", lw=0.6)
+        if an[n][-1] < a_hi:
+            ax.text(curves.q_max * 0.99, an[n][-1], f"$a_{n}$", fontsize=7, va="bottom", ha="right")
+    ax.plot(qs, an[0], "k-", lw=0.6)
+
+
+def draw_principal_tongue(ax, curves):
+    r"""Shade the principal tongue :math:`b_1(q) < a < a_1(q)` (grey), both edges solid.
+
+    The Ince-Strutt chart's zoom near :math:`(q, a) = (0, 1)`, i.e. :math:`\Omega = 4`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    curves : stsbook.roll.mathieu.CharacteristicCurves
+        Edges of order 1 at least (:func:`stsbook.roll.mathieu.ince_strutt_curves`).
+    """
+    ax.fill_between(curves.q, curves.b[1], curves.a[1], color="0.8", lw=0)
+    ax.plot(curves.q, curves.a[1], "k-", lw=0.8)
+    ax.plot(curves.q, curves.b[1], "k-", lw=0.8)
 
 
 # --------------------------------------------------------------------------- Fig. 2

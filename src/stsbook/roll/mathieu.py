@@ -18,7 +18,9 @@ block      basis               diagonal                     zeros in ``a``
 =========  ==================  ===========================  ===============
 
 :func:`characteristic_value` returns the eigenvalues of these blocks
-(:math:`a_n(q)`, :math:`b_n(q)`, the tongue edges of the Ince-Strutt chart).
+(:math:`a_n(q)`, :math:`b_n(q)`, the tongue edges of the Ince-Strutt chart);
+:func:`ince_strutt_curves` samples them over :math:`q` for the chart
+(:class:`CharacteristicCurves`).
 
 :func:`discriminant` evaluates the Floquet discriminant
 :math:`\Delta = \mathrm{tr}\,Z(\pi)` through Hill's determinant
@@ -45,17 +47,23 @@ The recurrences are plain array arithmetic and so evaluate millions of
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import eigvalsh_tridiagonal
 from scipy.special import zeta
 
 from stsbook import validation as _v
+from stsbook.results import Result
 
-__all__ = ["characteristic_value", "characteristic_curves", "discriminant", "hill_size",
-           "tongue_width_asymptotic", "BLOCKS"]
+__all__ = ["CharacteristicCurves", "characteristic_value", "characteristic_curves",
+           "ince_strutt_curves", "discriminant", "hill_size", "tongue_width_asymptotic", "BLOCKS",
+           "MAX_CURVE_POINTS"]
 
 BLOCKS = ("ce0", "se0", "ce1", "se1")
+
+#: Most :math:`q` samples :func:`ince_strutt_curves` takes (each costs 2 ``orders`` eigenvalues).
+MAX_CURVE_POINTS = 10_000
 
 #: Number of terms beyond the last one summed explicitly in the tail correction.
 _TAIL_TERMS = 2000
@@ -168,6 +176,77 @@ def characteristic_curves(q_max, orders, points):
     an = {n: np.array([characteristic_value(n, q, "a") for q in qs]) for n in range(0, orders + 1)}
     bn = {n: np.array([characteristic_value(n, q, "b") for q in qs]) for n in range(1, orders + 1)}
     return qs, an, bn
+
+
+@dataclass(frozen=True)
+class CharacteristicCurves(Result):
+    r"""Mathieu's characteristic values sampled over :math:`q`: the edges of the Ince-Strutt chart.
+
+    Between :math:`b_n(q)` and :math:`a_n(q)` lies the instability tongue of order :math:`n`
+    (and below :math:`a_0(q)` the region that is unstable for every :math:`q`).
+
+    Attributes
+    ----------
+    q : ndarray (points,)
+        The samples, ``linspace(0, q_max, points)``.
+    a : ndarray (orders + 1, points)
+        Row :math:`n`: :math:`a_n(q)`, :math:`n = 0, \dots,` ``orders``.
+    b : ndarray (orders + 1, points)
+        Row :math:`n`: :math:`b_n(q)`, :math:`n = 1, \dots,` ``orders``; row 0 is NaN (there
+        is no :math:`b_0`), so that ``b[n]`` and ``a[n]`` are the edges of tongue :math:`n`.
+    """
+
+    q: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+
+    _json_extra = ("orders", "q_max")
+    _json_series = ("q", "a", "b")
+
+    @property
+    def orders(self):
+        """Highest order :math:`n` sampled (``len(a) - 1``)."""
+        return self.a.shape[0] - 1
+
+    @property
+    def q_max(self):
+        """Right end of the samples (``q[-1]``)."""
+        return float(self.q[-1])
+
+
+def ince_strutt_curves(q_max, *, orders=6, points=121):
+    r"""The Ince-Strutt chart's edges :math:`a_n(q)`, :math:`b_n(q)` on :math:`q \in [0, q_{max}]`.
+
+    Parameters
+    ----------
+    q_max : float
+        Right end of the samples (> 0).
+    orders : int
+        Highest order :math:`n` (1 to :data:`stsbook.validation.ORDER_MAX`).
+    points : int
+        Number of :math:`q` samples (2 to :data:`MAX_CURVE_POINTS`).
+
+    Returns
+    -------
+    CharacteristicCurves
+        :func:`characteristic_value` at each sample (through the cache of
+        :func:`characteristic_curves`), as read-only arrays.
+
+    Raises
+    ------
+    ValueError
+        For a ``q_max`` that is not a finite number > 0, or an ``orders`` or ``points`` out of
+        range.
+    """
+    q_max = _v.check_positive(q_max, "q_max", "largest Mathieu q")
+    orders = _v.check_order(orders, "orders")
+    points = _v.check_order(points, "points", 2, MAX_CURVE_POINTS)
+    qs, an, bn = characteristic_curves(q_max, orders, points)
+    b = np.vstack([np.full(points, np.nan)] + [bn[n] for n in range(1, orders + 1)])
+    arrays = (np.array(qs), np.vstack([an[n] for n in range(orders + 1)]), b)
+    for x in arrays:
+        x.flags.writeable = False
+    return CharacteristicCurves(*arrays)
 
 
 def _block_polynomial(block, a, q2, N, plus_q=None):
