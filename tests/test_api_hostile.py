@@ -174,6 +174,8 @@ CASES = [
     ("peak_growth", to.peak_growth, dict(order=1, mass_ratio=0.01, amplitude_ratio=0.01),
      ("order", "mass_ratio", "amplitude_ratio")),
     ("stability_chart", rch.stability_chart, dict(omega=[4.0, 4.1], mass_ratio=[0.01], amplitude_ratio=0.01), TRIPLE),
+    ("paper_chart", rch.paper_chart, dict(amplitude_ratio=0.01, n=4, orders=(1, 2), curve_points=2),
+     ("amplitude_ratio", "n", "curve_points")),
     ("characteristic_value", ma.characteristic_value, dict(n=1, q=0.1), ("n",)),
     ("tongue_width_asymptotic", ma.tongue_width_asymptotic, dict(order=1, q=0.1), ("order",)),
     ("ince_strutt_curves", ma.ince_strutt_curves, dict(q_max=0.5, orders=2, points=3),

@@ -3,7 +3,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 
-from stsbook.roll.chart import stability_chart
+from stsbook.roll.chart import PaperChart, paper_chart, stability_chart
 from stsbook.roll.floquet import floquet_roll
 
 
@@ -78,3 +78,49 @@ def test_bad_chart_input(kwargs, match):
 def test_grid_size_limit():
     with pytest.raises(ValueError, match="at most"):
         stability_chart(np.broadcast_to(1.0, (7000,)), np.broadcast_to(1.0, (7000,)), 0.01)
+
+
+def test_paper_chart_cells_match_per_point_integration():
+    """Every chart of Fig. 2 (whole range, both zooms) against half-period integration."""
+    rng = np.random.default_rng(7)
+    charts = paper_chart(0.2, n=24, orders=(1, 2), curve_points=3)
+    assert isinstance(charts, PaperChart)
+    for chart in (charts.overview, charts.principal, charts.second):
+        assert chart.fixed == 0.2 and chart.y_name == "mass_ratio"
+        np.testing.assert_allclose(chart.y, np.linspace(0.0, 3.0, 24))
+        assert _sample_check(chart, rng, n=8) < 1e-8
+    om = charts.overview.omega
+    assert om.min() >= 0.75 and om.max() <= 4.6 and np.all(np.diff(om) > 0)
+    assert np.isin(np.linspace(0.75, 4.6, 24), om).all()          # the uniform columns are kept
+    assert om.size > 24                                            # plus columns across the tongues
+
+
+@pytest.mark.parametrize("order, window", [(1, "principal_window"), (2, "second_window")])
+def test_paper_chart_zoom_windows_frame_their_tongue(order, window):
+    # at the smallest mass ratio the window's ends are stable and its middle is not (checked by
+    # integration), and the tongue sits near Omega = 4/n
+    charts = paper_chart(0.2, n=8, orders=(1, 2), curve_points=3)
+    lo, hi = getattr(charts, window)
+    assert lo < 4.0 / order < hi and hi - lo < 2.0 / order
+    assert floquet_roll(lo, 0.0, 0.2).stable and floquet_roll(hi, 0.0, 0.2).stable
+    edges = charts.edges[order]
+    assert not floquet_roll(0.5 * (edges[0][0] + edges[1][0]), 0.0, 0.2).stable
+
+
+def test_paper_chart_speaks_json():
+    import json
+
+    charts = paper_chart(0.01, n=4, orders=(1, 2), curve_points=2)
+    d = charts.as_dict(series=False)
+    assert d["amplitude_ratio"] == 0.01 and d["omega_range"] == [0.75, 4.6]
+    assert "edges" not in d and d["principal"]["points"] == 16
+    json.dumps(charts.as_dict(), allow_nan=False)
+
+
+@pytest.mark.parametrize("kwargs, match", [(dict(omega_range=(4.0, 1.0)), "omega_range"),
+                                           (dict(omega_range=4.0), "omega_range"),
+                                           (dict(mass_ratio_range=(-1.0, 2.0)), "mass_ratio_range"),
+                                           (dict(n=1), "n"), (dict(variant="eq99"), "variant")])
+def test_bad_paper_chart_input(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        paper_chart(0.01, **kwargs)

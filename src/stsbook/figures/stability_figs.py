@@ -4,7 +4,8 @@ Every public function takes keyword arguments only, with defaults that draw the
 book's figure, and returns a :class:`matplotlib.figure.Figure` built without
 pyplot, or draws a result onto axes: a :class:`stsbook.roll.chart.Chart` (:func:`draw_chart`),
 the :class:`stsbook.roll.mathieu.CharacteristicCurves` of the Ince-Strutt chart
-(:func:`draw_ince_strutt`, :func:`draw_principal_tongue`).
+(:func:`draw_ince_strutt`, :func:`draw_principal_tongue`), the
+:class:`stsbook.roll.chart.PaperChart` of Fig. 2 (:func:`draw_paper_chart`).
 Registered names (``stsbook figures --list``):
 
 ========================  ====================================================
@@ -19,18 +20,18 @@ from __future__ import annotations
 import numpy as np
 
 from stsbook import validation as _v
-from stsbook.roll.chart import stability_chart
+from stsbook.roll.chart import paper_chart, stability_chart
 from stsbook.figures import figure
 from stsbook.figures.style import new_figure
 from stsbook.roll.mathieu import ince_strutt_curves
 from stsbook.roll.equation import mathieu_parameters
-from stsbook.roll.tongues import tongue, tongue_curves
+from stsbook.roll.tongues import tongue
 from stsbook.physical import PAPER_ALTITUDE_M, orbits_to_days
 from stsbook.roll.mathieu import tongue_width_asymptotic
 
 __all__ = ["fig_ince_strutt", "fig2_stability_chart", "fig_tongue_widths", "fig_efolding_vs_mass",
-           "draw_chart", "draw_ince_strutt", "draw_no_response", "draw_principal_tongue",
-           "EFOLD_LOG_RANGE", "NO_RESPONSE_COLOUR"]
+           "draw_chart", "draw_ince_strutt", "draw_no_response", "draw_paper_chart",
+           "draw_principal_tongue", "EFOLD_LOG_RANGE", "FIG2_PANELS", "NO_RESPONSE_COLOUR"]
 
 #: Colour range of every e-folding map, log10(orbits): same colours in every frame.
 EFOLD_LOG_RANGE = (-1.0, 7.0)
@@ -239,10 +240,74 @@ def _efold_mesh(ax, chart, norm_range=EFOLD_LOG_RANGE, x_transform=None):
                          vmin=norm_range[0], vmax=norm_range[1], rasterized=True)
 
 
-def _zoom_window(order, mass_ratios, amplitude_ratio, variant, pad=0.35):
-    t = tongue(order, float(np.min(mass_ratios)), amplitude_ratio, variant=variant)
-    w = max(t.width, 1e-15)
-    return t.omega_low - pad * w, t.omega_high + pad * w
+#: Panels of Fig. 2 (:func:`draw_paper_chart`): the whole range, the zooms on Omega = 4 and 2
+FIG2_PANELS = ("overview", "principal", "second")
+#: the zoom on Omega = 2 shows Omega - 2 in parts per million
+_PPM = 1e6
+
+
+def draw_paper_chart(ax, charts, *, panel="overview"):
+    r"""One panel of the paper's Fig. 2: an e-folding map of a :class:`~stsbook.roll.chart.PaperChart`.
+
+    Colour: :math:`\log_{10}` of the e-folding time in orbits over :data:`EFOLD_LOG_RANGE`
+    (white: stable); black lines: the exact tongue edges. ``"overview"`` labels each tongue
+    :math:`n`; ``"second"`` shows :math:`(\Omega - 2)` in parts per million.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    charts : stsbook.roll.chart.PaperChart
+        From :func:`stsbook.roll.chart.paper_chart`.
+    panel : {"overview", "principal", "second"}
+        (a) the whole range, (b) the zoom on :math:`\Omega \approx 4`, (c) the zoom on
+        :math:`\Omega \approx 2`.
+
+    Returns
+    -------
+    matplotlib.collections.QuadMesh
+        The colour map (for a colour bar).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``panel``.
+    """
+    if panel not in FIG2_PANELS:
+        raise ValueError(f"panel must be one of {', '.join(FIG2_PANELS)} (got {panel!r})")
+    mu = charts.edge_mass_ratios
+    if panel == "overview":
+        mesh = _efold_mesh(ax, charts.overview)
+        for k, (lo, hi) in charts.edges.items():
+            ax.plot(lo, mu, "k-", lw=0.7)
+            ax.plot(hi, mu, "k-", lw=0.7)
+            ax.text(4.0 / k, charts.mass_ratio_range[1] * (0.97 if k % 2 else 0.91), rf"$n={k}$",
+                    ha="center", va="top", fontsize=7,
+                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
+        ax.set_xlim(*charts.omega_range)
+        ax.set_xlabel(r"$\Omega = \omega/\omega_c$")
+        ax.set_ylabel(r"$m_s/m_t$")
+        ax.set_title(rf"(a) $A_0/l_c = {charts.amplitude_ratio:g}$ ({charts.variant})", fontsize=10)
+    elif panel == "principal":
+        mesh = _efold_mesh(ax, charts.principal)
+        if 1 in charts.edges:
+            lo, hi = charts.edges[1]
+            ax.plot(lo, mu, "k-", lw=0.8)
+            ax.plot(hi, mu, "k-", lw=0.8)
+        ax.set_xlim(*charts.principal_window)
+        ax.set_xlabel(r"$\Omega$")
+        ax.set_title(r"(b) zoom: $\Omega \approx 4$", fontsize=10)
+    else:
+        mesh = _efold_mesh(ax, charts.second, x_transform=lambda om: (om - 2.0) * _PPM)
+        if 2 in charts.edges:
+            lo, hi = charts.edges[2]
+            ax.plot((lo - 2.0) * _PPM, mu, "k-", lw=0.8)
+            ax.plot((hi - 2.0) * _PPM, mu, "k-", lw=0.8)
+        w2 = charts.second_window
+        ax.set_xlim((w2[0] - 2) * _PPM, (w2[1] - 2) * _PPM)
+        ax.set_xlabel(r"$(\Omega - 2)\times 10^{6}$")
+        ax.set_title(r"(c) zoom: $\Omega \approx 2$", fontsize=10)
+    ax.set_ylim(*charts.mass_ratio_range)
+    return mesh
 
 
 @figure("fig2-stability-chart", phone="rows")
@@ -252,7 +317,7 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
     r"""The paper's Fig. 2: roll stability over :math:`(\Omega, m_s/m_t)` at fixed :math:`A_0/l_c`.
 
     Colour is :math:`\log_{10}` of the e-folding time in orbits (white = stable),
-    from :func:`stsbook.roll.chart.stability_chart` on an ``n`` x ``n`` grid per panel;
+    from :func:`stsbook.roll.chart.paper_chart` (an ``n`` x ``n`` grid per panel);
     black lines are the exact tongue edges of :func:`stsbook.roll.tongues.tongue_curves`.
     (a) the whole range, with extra columns inside the tongues so they show at their
     true width; (b) zoom on the principal tongue at :math:`\Omega = 4`; (c) zoom on
@@ -286,62 +351,15 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
     Raises
     ------
     ValueError
-        For an amplitude ratio out of range or an unknown ``variant``.
+        For an amplitude ratio, a range or a grid size out of range, or an unknown ``variant``.
     """
-    amp = _v.check_amplitude(amplitude_ratio)
-    _v.check_variant(variant)
-    mus = np.linspace(mass_ratio_range[0], mass_ratio_range[1], int(n))
-    curves_mu = np.linspace(mass_ratio_range[0], mass_ratio_range[1], int(curve_points))
-    curves = tongue_curves(orders, curves_mu, amp, variant=variant)
-    # Panel (a) grid: uniform plus dense columns across each tongue.
-    cols = [np.linspace(*omega_range, int(n))]
-    for k in orders:
-        lo, hi = curves[k]
-        if np.max(hi - lo) > 1e-4 * (4.0 / k):
-            w = np.max(hi - lo)
-            cols.append(np.linspace(np.min(lo) - 0.2 * w, np.max(hi) + 0.2 * w, 40))
-    om_a = np.unique(np.concatenate(cols))
-    om_a = om_a[(om_a >= omega_range[0]) & (om_a <= omega_range[1])]
-    chart_a = stability_chart(om_a, mass_ratio=mus, amplitude_ratio=amp, variant=variant)
-    w4 = _zoom_window(1, mus, amp, variant)
-    chart_b = stability_chart(np.linspace(*w4, int(n)), mass_ratio=mus, amplitude_ratio=amp,
-                              variant=variant)
-    w2 = _zoom_window(2, mus, amp, variant)
-    chart_c = stability_chart(np.linspace(*w2, int(n)), mass_ratio=mus, amplitude_ratio=amp,
-                              variant=variant)
-
+    charts = paper_chart(amplitude_ratio, variant=variant, omega_range=omega_range,
+                         mass_ratio_range=mass_ratio_range, n=n, orders=orders,
+                         curve_points=curve_points)
     fig = new_figure(figsize)
-    ax_a, ax_b, ax_c = fig.subplots(1, 3, width_ratios=[2.2, 1.0, 1.0])
-    mesh = _efold_mesh(ax_a, chart_a)
-    _efold_mesh(ax_b, chart_b)
-    ppm = 1e6
-    _efold_mesh(ax_c, chart_c, x_transform=lambda om: (om - 2.0) * ppm)
-    for k, (lo, hi) in curves.items():
-        ax_a.plot(lo, curves_mu, "k-", lw=0.7)
-        ax_a.plot(hi, curves_mu, "k-", lw=0.7)
-        ax_a.text(4.0 / k, mass_ratio_range[1] * (0.97 if k % 2 else 0.91), rf"$n={k}$",
-                  ha="center", va="top", fontsize=7,
-                  bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
-    lo, hi = curves[1]
-    ax_b.plot(lo, curves_mu, "k-", lw=0.8)
-    ax_b.plot(hi, curves_mu, "k-", lw=0.8)
-    if 2 in curves:
-        lo, hi = curves[2]
-        ax_c.plot((lo - 2.0) * ppm, curves_mu, "k-", lw=0.8)
-        ax_c.plot((hi - 2.0) * ppm, curves_mu, "k-", lw=0.8)
-    ax_a.set_xlim(*omega_range)
-    ax_b.set_xlim(*w4)
-    ax_c.set_xlim((w2[0] - 2) * ppm, (w2[1] - 2) * ppm)
-    for ax in (ax_a, ax_b, ax_c):
-        ax.set_ylim(*mass_ratio_range)
-    ax_a.set_xlabel(r"$\Omega = \omega/\omega_c$")
-    ax_b.set_xlabel(r"$\Omega$")
-    ax_c.set_xlabel(r"$(\Omega - 2)\times 10^{6}$")
-    ax_a.set_ylabel(r"$m_s/m_t$")
-    ax_a.set_title(rf"(a) $A_0/l_c = {amp:g}$ ({variant})", fontsize=10)
-    ax_b.set_title(r"(b) zoom: $\Omega \approx 4$", fontsize=10)
-    ax_c.set_title(r"(c) zoom: $\Omega \approx 2$", fontsize=10)
-    cb = fig.colorbar(mesh, ax=[ax_a, ax_b, ax_c], pad=0.01, fraction=0.03)
+    axes = fig.subplots(1, 3, width_ratios=[2.2, 1.0, 1.0])
+    meshes = [draw_paper_chart(ax, charts, panel=panel) for ax, panel in zip(axes, FIG2_PANELS)]
+    cb = fig.colorbar(meshes[0], ax=list(axes), pad=0.01, fraction=0.03)
     cb.set_label(r"$\log_{10}$(e-folding time / orbits); white: stable", fontsize=8)
     return fig
 

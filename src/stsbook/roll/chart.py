@@ -8,6 +8,10 @@ from Hill's determinant in the factored form of
 :func:`stsbook.roll.mathieu.discriminant`, which is array arithmetic over the
 whole grid at once, so a 1000 x 1000 chart takes a fraction of a second
 and still resolves e-folding times inside tongues 1e-6 wide.
+
+:func:`paper_chart` computes the three charts of the paper's Fig. 2 (the whole range with
+extra columns across each tongue, zooms on the tongues at :math:`\Omega = 4` and 2) with the
+exact tongue edges (:class:`PaperChart`).
 """
 from __future__ import annotations
 
@@ -24,9 +28,14 @@ from stsbook.floquet import growth_from_trace
 from stsbook.roll.equation import _b0
 from stsbook.roll.mathieu import discriminant, hill_size
 from stsbook.results import Result
+from stsbook.roll.tongues import tongue, tongue_curves
 from stsbook.roll.variants import mathieu_q
 
-__all__ = ["EFoldingGrid", "Chart", "stability_chart", "trace_grid"]
+__all__ = ["EFoldingGrid", "Chart", "PaperChart", "paper_chart", "stability_chart", "trace_grid",
+           "MAX_CHART_SIDE"]
+
+#: Most grid points per axis and panel of :func:`paper_chart`
+MAX_CHART_SIDE = 6000
 
 
 class EFoldingGrid(Result):
@@ -207,3 +216,128 @@ def stability_chart(omega, mass_ratio=None, amplitude_ratio=None, *, variant="co
     with np.errstate(divide="ignore", invalid="ignore"):
         efold = np.where(lns > 0, 1.0 / (om[None, :] * lns), np.nan)
     return Chart(om, y, y_name, fixed, variant, trace, efold, time.perf_counter() - t0)
+
+
+@dataclass(frozen=True)
+class PaperChart(Result):
+    r"""The paper's Fig. 2: three stability charts over :math:`(\Omega, m_s/m_t)` and the tongue edges.
+
+    Attributes
+    ----------
+    amplitude_ratio : float
+        :math:`A_0/l_c` of every chart.
+    variant : str
+        Roll equation (:mod:`stsbook.roll.variants`).
+    omega_range, mass_ratio_range : (float, float)
+        Extent of the whole-range chart in :math:`\Omega` and of every chart in :math:`m_s/m_t`.
+    overview : Chart
+        The whole ``omega_range``: a uniform grid plus 40 columns across each tongue wider than
+        :math:`10^{-4}\,(4/n)`, so the tongues show at their true width.
+    principal_window, second_window : (float, float)
+        :math:`\Omega` extent of the zooms: the tongue of order 1 (2) at the smallest mass ratio,
+        padded by 0.35 of its width on each side.
+    principal, second : Chart
+        The zooms on the tongue at :math:`\Omega \approx 4` and :math:`\Omega \approx 2`.
+    edge_mass_ratios : ndarray (curve_points,)
+        Mass ratios at which the edges are solved.
+    edges : dict
+        ``{order: (omega_low, omega_high)}``, arrays over ``edge_mass_ratios``
+        (:func:`stsbook.roll.tongues.tongue_curves`).
+    """
+
+    amplitude_ratio: float
+    variant: str
+    omega_range: tuple
+    mass_ratio_range: tuple
+    overview: Chart
+    principal_window: tuple
+    principal: Chart
+    second_window: tuple
+    second: Chart
+    edge_mass_ratios: np.ndarray
+    edges: dict
+
+    _json_series = ("edge_mass_ratios", "edges")
+
+
+def _tongue_window(order, mass_ratios, amplitude_ratio, variant, pad=0.35):
+    """Omega extent of tongue ``order`` at the smallest mass ratio, padded by ``pad`` widths."""
+    t = tongue(order, float(np.min(mass_ratios)), amplitude_ratio, variant=variant)
+    w = max(t.width, 1e-15)
+    return t.omega_low - pad * w, t.omega_high + pad * w
+
+
+def _range(value, name, check):
+    """A checked, increasing (lo, hi) pair of ``check``'s parameter."""
+    try:
+        lo, hi = value
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a pair (low, high) (got {value!r})") from None
+    lo, hi = check(lo, name=name), check(hi, name=name)
+    if np.ndim(lo) or np.ndim(hi) or not lo < hi:
+        raise ValueError(f"{name} must be two numbers, low < high (got {value!r})")
+    return lo, hi
+
+
+def paper_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 4.6),
+                mass_ratio_range=(0.0, 3.0), n=200, orders=(1, 2, 3), curve_points=31):
+    r"""The charts of the paper's Fig. 2 at fixed :math:`A_0/l_c`, with the exact tongue edges.
+
+    Each chart is a :func:`stability_chart` on ``n`` mass ratios; the whole-range one has ``n``
+    uniform columns plus dense columns across each tongue of ``orders``, the zooms ``n``
+    columns over the tongues of order 1 and 2 (:class:`PaperChart`).
+
+    Parameters
+    ----------
+    amplitude_ratio : float
+        :math:`A_0/l_c` of every chart.
+    variant : {"consistent", "printed-eq23"}
+        Roll equation (:mod:`stsbook.roll.variants`).
+    omega_range : (float, float)
+        :math:`\Omega` extent of the whole-range chart.
+    mass_ratio_range : (float, float)
+        :math:`m_s/m_t` extent of every chart.
+    n : int
+        Grid points per axis and chart (2 to :data:`MAX_CHART_SIDE`).
+    orders : sequence of int
+        Tongue orders whose edges are solved (near :math:`\Omega = 4/n`).
+    curve_points : int
+        Mass ratios at which the edges are solved (2 to :data:`MAX_CHART_SIDE`).
+
+    Returns
+    -------
+    PaperChart
+
+    Raises
+    ------
+    ValueError
+        For an amplitude ratio, a range, a grid size or an order out of range, or an unknown
+        ``variant``.
+    """
+    amp = _v.check_amplitude(amplitude_ratio)
+    _v.check_variant(variant)
+    omega_range = _range(omega_range, "omega_range", _v.check_omega)
+    mass_ratio_range = _range(mass_ratio_range, "mass_ratio_range", _v.check_mass_ratio)
+    n = _v.check_order(n, "n", 2, MAX_CHART_SIDE)
+    curve_points = _v.check_order(curve_points, "curve_points", 2, MAX_CHART_SIDE)
+    mus = np.linspace(mass_ratio_range[0], mass_ratio_range[1], n)
+    curves_mu = np.linspace(mass_ratio_range[0], mass_ratio_range[1], curve_points)
+    curves = tongue_curves(orders, curves_mu, amp, variant=variant)
+    # whole range: uniform plus dense columns across each tongue
+    cols = [np.linspace(*omega_range, n)]
+    for k in orders:
+        lo, hi = curves[k]
+        if np.max(hi - lo) > 1e-4 * (4.0 / k):
+            w = np.max(hi - lo)
+            cols.append(np.linspace(np.min(lo) - 0.2 * w, np.max(hi) + 0.2 * w, 40))
+    om_a = np.unique(np.concatenate(cols))
+    om_a = om_a[(om_a >= omega_range[0]) & (om_a <= omega_range[1])]
+    overview = stability_chart(om_a, mass_ratio=mus, amplitude_ratio=amp, variant=variant)
+    w4 = _tongue_window(1, mus, amp, variant)
+    principal = stability_chart(np.linspace(*w4, n), mass_ratio=mus, amplitude_ratio=amp,
+                                variant=variant)
+    w2 = _tongue_window(2, mus, amp, variant)
+    second = stability_chart(np.linspace(*w2, n), mass_ratio=mus, amplitude_ratio=amp,
+                             variant=variant)
+    return PaperChart(amp, variant, omega_range, mass_ratio_range, overview, w4, principal, w2,
+                      second, curves_mu, curves)
