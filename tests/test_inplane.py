@@ -333,6 +333,26 @@ def test_figures_registered_and_explorer_matches_point_analysis():
     assert ex.image.value[:4] == b"\x89PNG"
 
 
+
+def test_draw_inplane_chart_colours_growth_per_orbit_and_marks_resonances():
+    # the colour of a cell is the growth per orbit, 1 / e-folding time of the per-point Floquet
+    # analysis (an independent route: monodromy of one point against the vectorised RK4 chart)
+    from matplotlib.figure import Figure
+
+    from stsbook.figures.inplane_figs import draw_inplane_chart
+    from stsbook.inplane.chart import inplane_chart
+
+    ch = inplane_chart([5.0, 5.3], [0.01, 0.02], 0.3, law="ref4", steps=256)
+    ax = Figure().subplots()
+    mesh = draw_inplane_chart(ax, ch, title="LQR",
+                              resonances=[(5.3, 0.01, 1, "principal"), (2.0, 0.01, 1, "difference")])
+    r = floquet_inplane(5.3, 0.01, 0.3, law=ref4_law(0.01))
+    assert np.asarray(mesh.get_array()).reshape(2, 2)[0, 1] == pytest.approx(1.0 / r.e_folding_orbits,
+                                                                             rel=1e-3)
+    assert ax.get_title() == "LQR\nA0/lc = 0.3" and ax.get_xlim() == (5.0, 5.3)
+    assert [ln.get_marker() for ln in ax.lines] == ["o", "+"]
+    assert len(ax.figure.axes) == 2                                  # with its colour bar
+
 def test_resolve_law_takes_every_spelling_of_a_law():
     # one home for the rule (stsbook.inplane.control): names, None, a law and four gains
     mu = 0.5

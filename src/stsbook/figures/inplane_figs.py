@@ -11,7 +11,7 @@ Registered names (``stsbook figures --list``):
 =============================  ===============================================================
 
 Their sliders live in :mod:`stsbook.explorers.inplane` (which draws with :func:`fig_inplane_scan` and
-:func:`draw_multipliers`).
+:func:`draw_multipliers`); :func:`draw_inplane_chart` draws one panel of the chart.
 """
 from __future__ import annotations
 
@@ -26,7 +26,8 @@ from stsbook.figures import figure
 from stsbook.figures.style import new_figure
 
 __all__ = ["LAW_FACTORIES", "fig_inplane_chart", "fig_inplane_critical_amplitude",
-           "fig_inplane_forced_response", "fig_inplane_multipliers", "fig_inplane_scan", "draw_multipliers"]
+           "fig_inplane_forced_response", "fig_inplane_multipliers", "fig_inplane_scan",
+           "draw_inplane_chart", "draw_multipliers"]
 
 
 #: Laws drawn side by side: name -> callable mass_ratio -> TensionLaw.
@@ -48,6 +49,57 @@ def _family_points(mass_ratios, factory, orders=(1, 2), omega_max=8.0, min_frequ
         for r in rs.predicted_resonances(mu, law=law, orders=orders, omega_max=omega_max):
             pts.append((r.omega, mu, r.order, r.kind))
     return pts
+
+
+def draw_inplane_chart(ax, chart, *, resonances=(), title=None, colorbar=True):
+    r"""Growth per orbit over an :class:`~stsbook.inplane.chart.InplaneChart`, with predicted resonances.
+
+    Colour: :math:`2\pi` x the growth rate (red: growing, blue: decaying, symmetric about 0);
+    red contour: the unstable region; black dots and crosses: predicted centres of order
+    :math:`k = 1` and 2 (principal and sum families), grey plus signs: the difference family
+    :math:`k = 1`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    chart : stsbook.inplane.chart.InplaneChart
+    resonances : sequence of (float, float, int, str)
+        Predicted centres ``(omega, mass_ratio, order, kind)``, ``kind`` as in
+        :class:`stsbook.inplane.resonances.Resonance` (``"principal"``, ``"sum"``,
+        ``"difference"``).
+    title : str, optional
+        First line of the title (the law); the second gives :math:`A_0/l_c`.
+    colorbar : bool
+        Add a labelled colour bar beside ``ax``.
+
+    Returns
+    -------
+    matplotlib.collections.QuadMesh
+        The colour map.
+    """
+    om, mus = chart.omega, chart.mass_ratio
+    g = chart.growth_rate * 2 * np.pi
+    vmax = max(abs(np.nanmin(g)), abs(np.nanmax(g)), 1e-6)
+    mesh = ax.pcolormesh(om, mus, g, shading="nearest", cmap="RdBu_r", vmin=-vmax, vmax=vmax,
+                         rasterized=True)
+    if chart.unstable.any():
+        ax.contour(om, mus, chart.unstable.astype(float), [0.5], colors="red", linewidths=0.9)
+    for order, marker in ((1, "o"), (2, "x")):
+        sel = [(w, m) for w, m, k, kd in resonances if k == order and kd != "difference"]
+        if sel:
+            w, m = np.array(sel).T
+            ax.plot(w, m, marker, ms=2.0, color="k", ls="none", label=f"predicted, k = {order}")
+    sel = [(w, m) for w, m, k, kd in resonances if kd == "difference" and k == 1]
+    if sel:
+        w, m = np.array(sel).T
+        ax.plot(w, m, "+", ms=2.5, color="0.45", ls="none", label="difference, k = 1")
+    ax.set_xlim(om[0], om[-1])
+    head = "" if title is None else f"{title}\n"
+    ax.set_title(f"{head}A0/lc = {chart.amplitude_ratio:g}", fontsize=9)
+    ax.set_xlabel(r"$\Omega = \omega/\omega_c$")
+    if colorbar:
+        ax.figure.colorbar(mesh, ax=ax, label="growth per orbit", shrink=0.85)
+    return mesh
 
 
 @figure("inplane-chart", phone="rows")
@@ -82,31 +134,14 @@ def fig_inplane_chart(amplitude_ratio=0.05, omega_range=(0.5, 7.0), mass_range=(
     laws = laws or LAW_FACTORIES
     om = np.linspace(*omega_range, n_omega)
     mus = np.linspace(*mass_range, n_mass)
+    # numerics: one chart per law, and the resonance centres predicted from its frequencies
+    panels = [(title, inplane_chart(om, mus, amplitude_ratio, law=factory, steps=steps),
+               _family_points(mus, factory, omega_max=omega_range[1]))
+              for title, factory in laws.items()]
     fig = new_figure((4.2 * len(laws), 3.8))
     axes = np.atleast_1d(fig.subplots(1, len(laws), sharey=True))
-    for ax, (title, factory) in zip(axes, laws.items()):
-        ch = inplane_chart(om, mus, amplitude_ratio, law=factory, steps=steps)
-        g = ch.growth_rate * 2 * np.pi
-        vmax = max(abs(np.nanmin(g)), abs(np.nanmax(g)), 1e-6)
-        mesh = ax.pcolormesh(om, mus, g, shading="nearest", cmap="RdBu_r", vmin=-vmax, vmax=vmax,
-                             rasterized=True)
-        if ch.unstable.any():
-            ax.contour(om, mus, ch.unstable.astype(float), [0.5], colors="red", linewidths=0.9)
-        pts = _family_points(mus, factory, omega_max=omega_range[1])
-        for order, kind, marker in ((1, None, "o"), (2, None, "x")):
-            sel = [(w, m) for w, m, k, kd in pts if k == order and kd != "difference"]
-            if sel:
-                w, m = np.array(sel).T
-                ax.plot(w, m, marker, ms=2.0, color="k", ls="none",
-                        label=f"predicted, k = {order}")
-        sel = [(w, m) for w, m, k, kd in pts if kd == "difference" and k == 1]
-        if sel:
-            w, m = np.array(sel).T
-            ax.plot(w, m, "+", ms=2.5, color="0.45", ls="none", label="difference, k = 1")
-        ax.set_xlim(*omega_range)
-        ax.set_title(f"{title}\nA0/lc = {amplitude_ratio:g}", fontsize=9)
-        ax.set_xlabel(r"$\Omega = \omega/\omega_c$")
-        fig.colorbar(mesh, ax=ax, label="growth per orbit", shrink=0.85)
+    for ax, (title, ch, pts) in zip(axes, panels):
+        draw_inplane_chart(ax, ch, resonances=pts, title=title)
     axes[0].set_ylabel(r"$m_s/m_t$")
     fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncol=3)
     return fig
