@@ -48,6 +48,7 @@ from stsbook.tether import chain as ch
 from stsbook.tether import chain_modes as cm
 from stsbook.tether import chain_initial as cin
 from stsbook.tether import chain_theory as th
+from stsbook.tether import mode_chart as mch
 from stsbook.tether import mode_tongues as mt
 from stsbook.tether import mode_frequencies as md
 from stsbook.tether import transverse_galerkin as tg
@@ -176,6 +177,8 @@ CASES = [
     ("stability_chart", rch.stability_chart, dict(omega=[4.0, 4.1], mass_ratio=[0.01], amplitude_ratio=0.01), TRIPLE),
     ("paper_chart", rch.paper_chart, dict(amplitude_ratio=0.01, n=4, orders=(1, 2), curve_points=2),
      ("amplitude_ratio", "n", "curve_points")),
+    ("modes_on_chart", mch.modes_on_chart, dict(amplitude_ratio=0.01, n=4, orders=(1,), count=2,
+                                                curve_points=2), ("amplitude_ratio", "n", "count", "curve_points")),
     ("characteristic_value", ma.characteristic_value, dict(n=1, q=0.1), ("n",)),
     ("tongue_width_asymptotic", ma.tongue_width_asymptotic, dict(order=1, q=0.1), ("order",)),
     ("ince_strutt_curves", ma.ince_strutt_curves, dict(q_max=0.5, orders=2, points=3),

@@ -289,3 +289,50 @@ def test_mode_figures_registered_and_render():
     mu_star = critical_mass_ratio(0.2)
     assert dots[0].get_ydata()[0] == pytest.approx(mu_star)
     assert dots[0].get_xdata()[0] == pytest.approx(natural_frequencies(mu_star, count=2)[1])
+
+
+# ----------------------------------------------------------------------------- modes on the Fig. 2 chart
+def test_modes_on_chart_frequencies_and_charts_against_independent_routes():
+    import json
+
+    from stsbook.roll.floquet import floquet_roll
+    from stsbook.tether.mode_chart import ModesOnChart, modes_on_chart
+
+    r = modes_on_chart(0.2, n=12, orders=(1, 2), count=3, curve_points=4)
+    assert isinstance(r, ModesOnChart)
+    # mass ratio 0: odd Legendre polynomials, Omega^2 = 3 n (n + 1) / 2 for n = 1, 3, 5; out of
+    # plane Omega_out^2 = Omega_in^2 + 1 everywhere
+    assert r.mode_mass_ratios[0] == 0.0
+    n = np.array([1, 3, 5])
+    np.testing.assert_allclose(r.frequencies["in_plane"][0], np.sqrt(1.5 * n * (n + 1)), rtol=1e-8)
+    for f in (r.frequencies, r.zoom_frequencies):
+        np.testing.assert_allclose(f["out_of_plane"] ** 2, f["in_plane"] ** 2 + 1, rtol=1e-8)
+    assert r.zoom_frequencies["in_plane"].shape == (4, 2)
+    # chart cells against per-point half-period integration
+    rng = np.random.default_rng(3)
+    for chart in (r.chart, r.zoom_chart):
+        for _ in range(6):
+            i, j = rng.integers(chart.y.size), rng.integers(chart.omega.size)
+            f = floquet_roll(chart.omega[j], chart.y[i], 0.2)
+            assert f.stable == (not np.isfinite(chart.e_folding_orbits[i, j]))
+    # inside the zoom's principal tongue, halfway between its edges, the roll grows
+    lo, hi = r.zoom_edges[1]
+    for k, mu in enumerate(r.zoom_edge_mass_ratios):
+        assert lo[k] < hi[k]
+        assert not floquet_roll(0.5 * (lo[k] + hi[k]), mu, 0.2).stable
+    assert np.isin(np.linspace(3.8, 4.6, 12), r.zoom_chart.omega).all() and r.chart.omega.max() <= r.omega_range[1]
+    d = r.as_dict(series=False)
+    assert d["zoom"] == [3.8, 4.6, 0.0, 0.5] and "frequencies" not in d
+    json.dumps(r.as_dict(), allow_nan=False)
+
+
+@pytest.mark.parametrize("kwargs, match", [(dict(zoom=(4.6, 3.8, 0.0, 0.5)), "zoom"),
+                                           (dict(zoom=(3.8, 4.6)), "zoom"),
+                                           (dict(omega_range=(1.0, 1.0)), "omega_range"),
+                                           (dict(mass_ratio_range=(0.0, -1.0)), "mass_ratio_range"),
+                                           (dict(count=0), "count"), (dict(n=1), "n")])
+def test_modes_on_chart_bad_input(kwargs, match):
+    from stsbook.tether.mode_chart import modes_on_chart
+
+    with pytest.raises(ValueError, match=match):
+        modes_on_chart(0.01, **kwargs)

@@ -12,7 +12,8 @@ Registered names (``stsbook figures --list``):
 ==============================  ===============================================================
 
 :func:`fig_modes_frame` is one frame of :func:`stsbook.explorers.modes.modes_explorer` (a pre-rendered
-slider across ms/mt that works in static HTML).
+slider across ms/mt that works in static HTML); :func:`draw_modes_on_chart` draws a panel of
+``modes-on-fig2`` from :func:`stsbook.tether.mode_chart.modes_on_chart`.
 """
 from __future__ import annotations
 
@@ -23,15 +24,14 @@ import numpy as np
 from stsbook.inplane import control
 from stsbook.tether import mode_tongues as mt
 from stsbook.tether import mode_frequencies as md
-from stsbook import validation as _v
-from stsbook.roll.chart import stability_chart
 from stsbook.figures import figure
 from stsbook.figures.style import new_figure
+from stsbook.tether.mode_chart import PLANES, modes_on_chart
 from stsbook.roll.tongues import tongue, tongue_curves
 
 __all__ = ["fig_modes_frequency_curves", "fig_tether_mode_shapes", "fig_modes_on_fig2",
            "fig_modes_principal_tongue", "fig_modes_critical_amplitude", "fig_modes_on_inplane_chart",
-           "fig_modes_frame"]
+           "fig_modes_frame", "draw_modes_on_chart"]
 
 EFOLD_LOG_RANGE = (-1.0, 7.0)
 _PLANE_STYLE = {"in_plane": dict(ls="-", lw=1.4), "out_of_plane": dict(ls="--", lw=1.1)}
@@ -59,8 +59,15 @@ def _efold_mesh(ax, chart):
 
 def _draw_modes(ax, mus, count, planes=("in_plane", "out_of_plane"), first=1, colors=None,
                 label=True):
+    curves = {plane: _mode_curves(mus, count, plane) for plane in planes}
+    _plot_modes(ax, mus, curves, count, planes, first=first, colors=colors, label=label)
+
+
+def _plot_modes(ax, mus, curves, count, planes=("in_plane", "out_of_plane"), first=1, colors=None,
+                label=True):
+    """Draw modes ``first..count`` of ``curves`` (plane -> (len(mus), >= count) frequencies)."""
     for plane in planes:
-        om = _mode_curves(mus, count, plane)
+        om = curves[plane]
         for k in range(first, count + 1):
             c = colors[k - 1] if colors else f"C{(k - 1) % 10}"
             ax.plot(om[:, k - 1], mus, color=c, **_PLANE_STYLE[plane],
@@ -200,55 +207,73 @@ def fig_modes_on_fig2(amplitude_ratio=0.01, variant="consistent", omega_range=(0
     ValueError
         For an amplitude ratio out of range or an unknown ``variant``.
     """
-    amp = _v.check_amplitude(amplitude_ratio)
-    _v.check_variant(variant)
-    mus = np.linspace(*mass_ratio_range, int(n))
-    curve_mu = np.linspace(*mass_ratio_range, int(curve_points))
-    curves = tongue_curves(orders, curve_mu, amp, variant=variant)
-    cols = [np.linspace(*omega_range, int(n))]
-    for k in orders:  # extra columns across each tongue so that it shows at its true width
-        lo, hi = curves[k]
-        w = np.max(hi - lo)
-        cols.append(np.linspace(np.min(lo) - 0.2 * w, np.max(hi) + 0.2 * w, 30))
-    om = np.unique(np.concatenate(cols))
-    om = om[(om >= omega_range[0]) & (om <= omega_range[1])]
-    chart = stability_chart(om, mass_ratio=mus, amplitude_ratio=amp, variant=variant)
-    zmu = np.linspace(zoom[2], zoom[3], int(n))
-    zcurve_mu = np.linspace(zoom[2], zoom[3], int(curve_points))
-    zcurves = tongue_curves((1,), zcurve_mu, amp, variant=variant)
-    lo, hi = zcurves[1]
-    zom = np.unique(np.concatenate([np.linspace(zoom[0], zoom[1], int(n)),
-                                    np.linspace(np.min(lo), np.max(hi), 40)]))
-    zchart = stability_chart(zom, mass_ratio=zmu, amplitude_ratio=amp, variant=variant)
-
+    result = modes_on_chart(amplitude_ratio, variant=variant, omega_range=omega_range,
+                            mass_ratio_range=mass_ratio_range, n=n, orders=orders, count=count,
+                            curve_points=curve_points, zoom=zoom)
     fig = new_figure((10.0, 4.4))
     ax_a, ax_b = fig.subplots(1, 2, width_ratios=[2.0, 1.0])
-    mesh = _efold_mesh(ax_a, chart)
-    _efold_mesh(ax_b, zchart)
-    for k, (lo, hi) in curves.items():
-        ax_a.plot(lo, curve_mu, "k-", lw=0.6)
-        ax_a.plot(hi, curve_mu, "k-", lw=0.6)
-    ax_b.plot(zcurves[1][0], zcurve_mu, "k-", lw=0.8)
-    ax_b.plot(zcurves[1][1], zcurve_mu, "k-", lw=0.8)
-    # flexible modes only: mode 1 is the pitch (roll) libration itself, not a tether wave
-    mode_mu = np.unique(np.concatenate([curve_mu, np.linspace(mass_ratio_range[0],
-                                                              mass_ratio_range[0] + 0.3, 16)]))
-    _draw_modes(ax_a, mode_mu, count, first=2)
-    _draw_modes(ax_b, zcurve_mu, 2, first=2, label=False)
-    ax_a.set_xlim(*omega_range)
-    ax_a.set_ylim(*mass_ratio_range)
-    ax_b.set_xlim(zoom[0], zoom[1])
-    ax_b.set_ylim(zoom[2], zoom[3])
-    ax_a.set_xlabel(r"$\Omega = \omega/\omega_c$")
-    ax_b.set_xlabel(r"$\Omega$")
-    ax_a.set_ylabel(r"$m_s/m_t$")
-    ax_a.set_title(rf"(a) Fig. 2 chart, $A_0/l_c = {amp:g}$ ({variant}), with $\Omega_k(m_s/m_t)$",
-                   fontsize=9)
-    ax_b.set_title(r"(b) zoom: principal tongue and $\Omega_2$", fontsize=9)
-    ax_a.legend(fontsize=6, loc="upper left", ncols=2, framealpha=0.85)
+    mesh = draw_modes_on_chart(ax_a, result, panel="chart")
+    draw_modes_on_chart(ax_b, result, panel="zoom")
     cb = fig.colorbar(mesh, ax=[ax_a, ax_b], pad=0.01, fraction=0.03)
     cb.set_label(r"$\log_{10}$(e-folding time / orbits); white: stable", fontsize=8)
     return fig
+
+
+def draw_modes_on_chart(ax, result, *, panel="chart"):
+    r"""One panel of :func:`fig_modes_on_fig2`: the roll chart of a
+    :class:`~stsbook.tether.mode_chart.ModesOnChart` with the flexible mode curves on top.
+
+    Colour: :math:`\log_{10}` of the e-folding time in orbits (white: stable); black lines: the
+    exact tongue edges; coloured lines: :math:`\Omega_k(m_s/m_t)` for :math:`k \ge 2` (mode 1
+    is the pitch libration itself, not a tether wave), solid in plane, dashed out of plane.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    result : stsbook.tether.mode_chart.ModesOnChart
+        From :func:`stsbook.tether.mode_chart.modes_on_chart`.
+    panel : {"chart", "zoom"}
+        (a) the whole chart, its modes labelled in a legend, or (b) the zoom on the principal
+        tongue and :math:`\Omega_2`.
+
+    Returns
+    -------
+    matplotlib.collections.QuadMesh
+        The colour map (for a colour bar).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``panel``.
+    """
+    if panel not in ("chart", "zoom"):
+        raise ValueError(f"panel must be 'chart' or 'zoom' (got {panel!r})")
+    if panel == "chart":
+        mesh = _efold_mesh(ax, result.chart)
+        for k, (lo, hi) in result.edges.items():
+            ax.plot(lo, result.edge_mass_ratios, "k-", lw=0.6)
+            ax.plot(hi, result.edge_mass_ratios, "k-", lw=0.6)
+        count = result.frequencies[PLANES[0]].shape[-1]
+        _plot_modes(ax, result.mode_mass_ratios, result.frequencies, count, first=2)
+        ax.set_xlim(*result.omega_range)
+        ax.set_ylim(*result.mass_ratio_range)
+        ax.set_xlabel(r"$\Omega = \omega/\omega_c$")
+        ax.set_ylabel(r"$m_s/m_t$")
+        ax.set_title(rf"(a) Fig. 2 chart, $A_0/l_c = {result.amplitude_ratio:g}$ ({result.variant}), "
+                     r"with $\Omega_k(m_s/m_t)$", fontsize=9)
+        ax.legend(fontsize=6, loc="upper left", ncols=2, framealpha=0.85)
+    else:
+        mesh = _efold_mesh(ax, result.zoom_chart)
+        lo, hi = result.zoom_edges[1]
+        ax.plot(lo, result.zoom_edge_mass_ratios, "k-", lw=0.8)
+        ax.plot(hi, result.zoom_edge_mass_ratios, "k-", lw=0.8)
+        _plot_modes(ax, result.zoom_edge_mass_ratios, result.zoom_frequencies, 2, first=2,
+                    label=False)
+        ax.set_xlim(result.zoom[0], result.zoom[1])
+        ax.set_ylim(result.zoom[2], result.zoom[3])
+        ax.set_xlabel(r"$\Omega$")
+        ax.set_title(r"(b) zoom: principal tongue and $\Omega_2$", fontsize=9)
+    return mesh
 
 
 @figure("modes-principal-tongue", phone="rows")

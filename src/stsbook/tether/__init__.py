@@ -12,4 +12,5 @@ Also:
 - ``chain_observables``: Observables of a free-chain run: angles, the run record, roll growth
 - ``chain_theory``: What the theories predict for a chain run: Eq. 19, the prescribed-wave model,
   first order in F
+- ``mode_chart``: The roll chart of Fig. 2 with the tether's natural-frequency curves on top
 """
