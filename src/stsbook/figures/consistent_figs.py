@@ -7,6 +7,7 @@ along the paper's in-plane response).
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.ticker import SymmetricalLogLocator
 
 from stsbook.consistent import chart as _cc
 from stsbook.consistent import modal as _modal
@@ -128,6 +129,8 @@ def _pumping_axes(ax, mass_ratio, omega):
     for k in (1, 2, 3):
         ax.axvline(4.0 / k, color="0.7", lw=0.6, ls="--")
     ax.set_yscale("symlog", linthresh=0.05)
+    # labelled decades from 0.1 up: a 0.01 tick sits in the linear part, on top of 0's label
+    ax.yaxis.set_major_locator(SymmetricalLogLocator(linthresh=0.1, base=10))
     ax.set_xlabel(r"$\Omega$")
     ax.set_title(rf"$m_s/m_t = {mass_ratio:g}$", fontsize=10)
 

@@ -11,6 +11,7 @@ Registered name (``stsbook figures``):
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.ticker import FixedLocator
 
 from stsbook.figures import figure
 from stsbook.figures.style import new_figure
@@ -64,6 +65,9 @@ def fig_float32_trace(single=None, double=None, census=None, *, omega=2.0, mass_
     ax.axhline(true, color="k", ls="--", lw=1, label=f"true tr - 2 = {true:.3g}")
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=lin)
+    # every third decade from 1e-11 (one a decade crowds the labels, and +-1e-13 sits on 0)
+    decades = 10.0 ** np.arange(-11, 0, 3)
+    ax.yaxis.set_major_locator(FixedLocator(np.concatenate([-decades[::-1], [0.0], decades])))
     ax.set_xlabel("RK4 steps per period")
     ax.set_ylabel(r"tr $Z(T)$ $-$ 2")
     ax.set_title(rf"(a) $\Omega$ = {omega:g}, $m_s/m_t$ = {mass_ratio:g}, $A_0/l_c$ = {amplitude_ratio:g}",
