@@ -252,8 +252,9 @@ def stack_panels(fig, order="rows", columns=1, panel_height=None, column_px=PHON
     cells = {(i // columns, i % columns): panels[k] for i, k in enumerate(keys)}
     _place(fig, cells, rows, columns, [panel_height] * rows)
     fig.set_size_inches(phone_width, panel_height * rows)
+    legend_rows = None
     if columns == 1 and any(ax.get_legend() is not None for ax in fig.axes):
-        cells = _legends_below(fig, cells, panel_height)
+        cells, legend_rows = _legends_below(fig, cells, panel_height)
     for (r, c), axes in cells.items():
         for ax in axes:
             _show_own_ticks(ax, below=cells.get((r + 1, c), []), left=cells.get((r, c - 1), []))
@@ -261,7 +262,10 @@ def stack_panels(fig, order="rows", columns=1, panel_height=None, column_px=PHON
                 ax.xaxis.set_major_locator(MaxNLocator(nbins=2))  # panels half as wide: fewer ticks
     if fig.legends:
         _fit_figure_legends(fig)
-    return fit_to_column(fig, column_px)
+    fit_to_column(fig, column_px)
+    if legend_rows:
+        _fit_legend_rows(fig, *legend_rows)
+    return fig
 
 
 def _place(fig, cells, rows, columns, heights, extra=()):
@@ -282,7 +286,8 @@ def _crowding(ax, legend):
 
 def _legends_below(fig, cells, panel_height):
     """Move a legend that crowds its one-column panel into a row of its own right below it;
-    return the panels' new cells (the legend rows hold no panel)."""
+    return the panels' new cells (the legend rows hold no panel) and the legend rows
+    ``(heights, [(row, holder axes)])`` for :func:`_fit_legend_rows`, or None."""
     with warnings.catch_warnings():  # a legend too big for its panel is what is looked for
         warnings.filterwarnings("ignore", "constrained_layout not applied", UserWarning)
         fig.draw_without_rendering()
@@ -303,9 +308,9 @@ def _legends_below(fig, cells, panel_height):
             labels = [_fill(t, room / len(t)) if len(t) > room else t for t in labels]
             lines = sum(1 + t.count("\n") for t in labels)
             legends.append((len(heights), old, labels, size))
-            heights.append((lines * 1.25 * size + 4) / 72.0)  # grown below if short
+            heights.append((lines * 1.25 * size + 4) / 72.0)  # sized to the legend at the end
     if not legends:
-        return cells
+        return cells, None
     grid = _place(fig, new_cells, len(heights), 1, heights)
     holders = []
     for row, old, labels, size in legends:
@@ -317,18 +322,45 @@ def _legends_below(fig, cells, panel_height):
                       fontsize=size)
         holders.append((row, holder))
     fig.set_size_inches(fig.get_figwidth(), sum(heights))
-    for _ in range(2):  # constrained layout shares the panels' margins out over every row
+    return new_cells, (heights, holders)
+
+
+#: room left above and below a legend in its own row, inches
+LEGEND_ROW_PAD = 0.04
+
+
+def _fit_legend_rows(fig, heights, holders):
+    """Make each legend row of :func:`_legends_below` as tall as its legend (no empty band
+    around it) and each panel row ``heights[row]`` tall, labels included; the figure's
+    height follows."""
+    grid = holders[0][1].get_subplotspec().get_gridspec()
+    rows = {row for row, _ in holders}
+    for _, holder in holders:  # an overflowing legend would widen constrained layout's margins
+        holder.get_legend().set_in_layout(False)
+    h_pad = fig.get_layout_engine().get()["h_pad"]
+    for _ in range(4):
         fig.draw_without_rendering()
-        short = {row: (h.get_legend().get_window_extent().height - h.bbox.height) / fig.dpi
-                 for row, h in holders}
-        if max(short.values()) < 0.05:
+        # constrained layout shares the height ratios out over what the margins leave: inches
+        # of axes height per unit of ratio (``scale``), the same for every row; the panels
+        # get the scale that leaves each panel row its own height with its labels, their axes
+        # at least half as tall as the figure is wide (tall labels do not squash them)
+        scale = holders[0][1].bbox.height / fig.dpi / heights[holders[0][0]]
+        margins = fig.get_figheight() - scale * sum(heights)
+        decorations = max((ax.get_tightbbox().height - ax.bbox.height) / fig.dpi
+                          for ax in fig.axes if ax.axison and ax.get_visible())
+        panel = max(heights[r] for r in range(len(heights)) if r not in rows)
+        target = max(panel - decorations - 2 * h_pad, 0.5 * fig.get_figwidth()) / panel
+        wanted = {row: h.get_legend().get_window_extent().height / fig.dpi + 2 * LEGEND_ROW_PAD
+                  for row, h in holders}
+        if abs(target - scale) * panel < 0.02 and all(
+                abs(w - scale * heights[row]) < 0.02 for row, w in wanted.items()):
             break
-        for row, missing in short.items():
-            heights[row] += max(missing, 0.0) + 0.05
-        fig.get_axes()[0].get_subplotspec().get_gridspec().set_height_ratios(heights)
-        fig.set_size_inches(fig.get_figwidth(), fig.get_figheight() + sum(max(m, 0.0) + 0.05
-                                                                          for m in short.values()))
-    return new_cells
+        for row, w in wanted.items():
+            heights[row] = w / target
+        grid.set_height_ratios(heights)
+        fig.set_size_inches(fig.get_figwidth(), margins + target * sum(heights))
+    for _, holder in holders:
+        holder.get_legend().set_in_layout(True)
 
 
 def _fit_figure_legends(fig):

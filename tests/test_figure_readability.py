@@ -1,0 +1,141 @@
+"""Figures as a reader sees them (issue 15): tick labels apart, no empty band around a legend row.
+
+Everything is measured on the drawn figure: the renderer's own extents of the tick labels, the
+legends and the panels (their tight boxes, labels included), at the figure's dpi (100 dpi: one
+pixel is one CSS pixel of the book's column, or of a phone's for a stacked figure).
+"""
+import functools
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import pytest  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from stsbook import figures  # noqa: E402
+from stsbook.figures import style, web  # noqa: E402
+
+#: tallest empty band allowed between a legend row and the panel above or below it, px: a
+#: little more than what constrained layout leaves between two panels (about 8 px)
+MAX_BAND_PX = 20.0
+
+
+def _drawn(fig):
+    if not hasattr(fig.canvas, "get_renderer"):
+        FigureCanvasAgg(fig)
+    fig.canvas.draw()
+    return fig.canvas.get_renderer()
+
+
+def overlapping_tick_labels(fig, axis="y"):
+    """[(axes index, label, label)] of neighbouring tick labels of ``fig`` whose boxes overlap."""
+    renderer = _drawn(fig)
+    bad = []
+    for i, ax in enumerate(fig.axes):
+        if not ax.axison or not ax.get_visible():
+            continue
+        which = ax.yaxis if axis == "y" else ax.xaxis
+        lo, hi = sorted(which.get_view_interval())
+        labels = [(tick.label1, tick.label1.get_window_extent(renderer))
+                  for tick in which.get_major_ticks()
+                  if lo <= tick.get_loc() <= hi and tick.label1.get_visible()
+                  and tick.label1.get_text().strip()]
+        labels.sort(key=lambda item: (item[1].y0, item[1].x0))
+        for (a, box_a), (b, box_b) in zip(labels, labels[1:]):
+            if box_a.overlaps(box_b):
+                bad.append((i, a.get_text(), b.get_text()))
+    return bad
+
+
+def legend_row_bands(fig):
+    """[(first label, band above px, band below px)] of each legend row of a stacked figure:
+    the empty height between the legend and the nearest panel (labels included), or the
+    figure's drawn edge, above and below it."""
+    renderer = _drawn(fig)
+    panels = [ax.get_tightbbox(renderer) for ax in fig.axes if ax.axison and ax.get_visible()]
+    edge = fig.get_tightbbox(renderer)  # inches
+    bottom, top = edge.y0 * fig.dpi, edge.y1 * fig.dpi
+    rows = []
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        if ax.axison or legend is None:
+            continue
+        box = legend.get_window_extent(renderer)
+        above = min([p.y0 for p in panels if p.y0 >= box.y1 - 1] or [top]) - box.y1
+        below = box.y0 - max([p.y1 for p in panels if p.y1 <= box.y0 + 1] or [bottom])
+        rows.append((legend.texts[0].get_text(), above, below))
+    return rows
+
+
+@functools.lru_cache(maxsize=None)
+def _wide(name):
+    return figures.load_all()[name]()
+
+
+def _figure(name, layout):
+    """The registered figure ``name`` as the book shows it (``wide``) or as phones get it."""
+    if layout == "wide":
+        return _wide(name)
+    return figures.REGISTRY[name].to_phone(web.copy_figure(_wide(name)))
+
+
+# ------------------------------------------------------------------- symlog tick labels
+
+
+def test_the_check_sees_overlapping_tick_labels():
+    fig = Figure(figsize=(3, 2), layout="constrained")
+    ax = fig.subplots()
+    ax.plot([0, 1], [0, 1])
+    ax.set_yticks([0.0, 0.01, 0.5, 1.0])
+    assert overlapping_tick_labels(fig) == [(0, "0.00", "0.01")]
+
+
+@pytest.mark.parametrize("layout", ["wide", "stacked"])
+@pytest.mark.parametrize("name", ["consistent-pumping", "float32-trace"])
+def test_symlog_tick_labels_do_not_overlap(name, layout):
+    fig = _figure(name, layout)
+    assert any(ax.get_yscale() == "symlog" for ax in fig.axes)
+    assert overlapping_tick_labels(fig) == []
+
+
+@pytest.mark.parametrize("mass_ratio", [0.1, 2.0])
+def test_symlog_tick_labels_of_the_pumping_explorer_frame_do_not_overlap(mass_ratio):
+    from stsbook.figures.consistent_figs import fig_consistent_pumping_frame
+
+    fig = fig_consistent_pumping_frame(mass_ratio)
+    assert fig.axes[0].get_ylim()[0] < 0  # the frames reach below zero: -0.01 and 0 and 0.01
+    assert overlapping_tick_labels(fig) == []
+
+
+# ------------------------------------------------------------------- legend rows on a phone
+
+
+def test_a_long_legend_row_leaves_no_empty_band():
+    fig = Figure(figsize=(6.6, 3.0), layout="constrained")
+    left, right = fig.subplots(2, 1, sharex=True)
+    for k in range(10):
+        left.plot([0, 1], [k, k + 1], label=f"a long legend entry number {k} of the top panel, "
+                                            "which goes on two lines")
+        right.plot([0, 1], [k + 1, k], label=f"entry {k}")
+    left.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    right.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    style.stack_panels(fig, "rows")
+    rows = legend_row_bands(fig)
+    assert len(rows) == 2
+    for label, above, below in rows:
+        assert above <= MAX_BAND_PX and below <= MAX_BAND_PX, (label, above, below)
+        assert above >= 0 and below >= 0, (label, above, below)  # no overlap either
+
+
+def test_the_roll_lock_figure_on_a_phone_has_no_empty_band_around_its_legends():
+    fig = _figure("nonlinear-roll-lock", "stacked")
+    rows = legend_row_bands(fig)
+    assert len(rows) == 2
+    for label, above, below in rows:
+        assert 0 <= above <= MAX_BAND_PX and 0 <= below <= MAX_BAND_PX, (label, above, below)
+    # the panels stay readable: their axes at least half as tall as the figure is wide
+    for ax in fig.axes:
+        if ax.axison:
+            assert ax.bbox.height >= 0.5 * fig.bbox.width - 1
