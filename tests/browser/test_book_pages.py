@@ -349,6 +349,40 @@ def test_sidebar_toggle_opens_and_closes(which, width, book_url, browser):
         ctx.close()
 
 
+# ----------------------------------------------------------------------------- animation
+
+
+_ANIMATION_PAGE = "book/free_tether"  # matplotlib's HTML animation of the chain
+_ANIMATION_PARTS = """() => Array.from(document.querySelectorAll('.animation')).map(anim => {
+  const box = anim.closest('div.output') || anim.parentElement, r = box.getBoundingClientRect();
+  const parts = Array.from(anim.querySelectorAll('img, .anim-slider, .anim-buttons button, .anim-state label'));
+  return {box: Math.round(r.width), scroll: box.scrollWidth - box.clientWidth, parts: parts.length,
+          beyond: parts.filter(e => { const b = e.getBoundingClientRect();
+                                      return b.right > r.right + 1 || b.left < r.left - 1; })
+                       .map(e => e.title || e.textContent.trim() || e.tagName.toLowerCase())};
+})"""
+
+
+@pytest.mark.xdist_group(_ANIMATION_PAGE)
+def test_the_animation_and_its_buttons_fit_a_390px_phone(book_url, browser):
+    """matplotlib's HTML animation (its frame, slider, nine buttons and repetition mode) fits the
+    phone's column: no part reaches past its output box, which would then scroll sideways."""
+    ctx = browser.new_context(viewport={"width": 390, "height": 844}, is_mobile=True,
+                              has_touch=True, service_workers="block")
+    page = ctx.new_page()
+    try:
+        page.goto(f"{book_url}/{_ANIMATION_PAGE}.html", wait_until="load")
+        animations = page.evaluate(_ANIMATION_PARTS)
+    finally:
+        ctx.close()
+    assert animations, f"no matplotlib animation on {_ANIMATION_PAGE}"
+    for a in animations:
+        assert a["parts"] >= 12, a  # frame, slider, 9 buttons, 3 labels
+        assert not a["beyond"] and a["scroll"] <= 1, (
+            f"the animation's {a['beyond']} reach past its {a['box']}-px box on a 390-px phone "
+            f"(it scrolls {a['scroll']} px sideways)")
+
+
 # ----------------------------------------------------------------------------- figure numbers
 
 
