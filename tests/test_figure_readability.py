@@ -63,6 +63,7 @@ def legend_row_bands(fig):
         if ax.axison or legend is None:
             continue
         box = legend.get_window_extent(renderer)
+        assert fig.bbox.x0 - 1 <= box.x0 and box.x1 <= fig.bbox.x1 + 1, "legend beyond the figure"
         above = min([p.y0 for p in panels if p.y0 >= box.y1 - 1] or [top]) - box.y1
         below = box.y0 - max([p.y1 for p in panels if p.y1 <= box.y0 + 1] or [bottom])
         rows.append((legend.texts[0].get_text(), above, below))

@@ -32,6 +32,7 @@ import warnings
 from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.text import Text
+from matplotlib.transforms import blended_transform_factory
 from matplotlib.ticker import MaxNLocator
 
 #: a word of a label: a whole ``$...$`` math group (with what sticks to it) or a plain word
@@ -318,8 +319,13 @@ def _legends_below(fig, cells, panel_height):
         holder.axis("off")
         handles = old.legend_handles
         old.remove()
-        holder.legend(handles, labels, loc="center", ncols=1, frameon=False,
-                      fontsize=size)
+        # centred on the figure, not on the axes (which the panels' y labels push right), and
+        # left out of constrained layout (:func:`_fit_legend_rows` sizes its row to it): a
+        # legend wider than its axes would otherwise narrow every panel of the column
+        holder.legend(handles, labels, loc="center", ncols=1, frameon=False, fontsize=size,
+                      bbox_to_anchor=(0.5, 0.5),
+                      bbox_transform=blended_transform_factory(fig.transFigure, holder.transAxes))
+        holder.get_legend().set_in_layout(False)
         holders.append((row, holder))
     fig.set_size_inches(fig.get_figwidth(), sum(heights))
     return new_cells, (heights, holders)
@@ -335,9 +341,8 @@ def _fit_legend_rows(fig, heights, holders):
     height follows."""
     grid = holders[0][1].get_subplotspec().get_gridspec()
     rows = {row for row, _ in holders}
-    for _, holder in holders:  # an overflowing legend would widen constrained layout's margins
-        holder.get_legend().set_in_layout(False)
-    h_pad = fig.get_layout_engine().get()["h_pad"]
+    engine = fig.get_layout_engine()
+    h_pad = engine.get().get("h_pad", 0.0) if engine is not None else 0.0
     for _ in range(4):
         fig.draw_without_rendering()
         # constrained layout shares the height ratios out over what the margins leave: inches
@@ -359,8 +364,6 @@ def _fit_legend_rows(fig, heights, holders):
             heights[row] = w / target
         grid.set_height_ratios(heights)
         fig.set_size_inches(fig.get_figwidth(), margins + target * sum(heights))
-    for _, holder in holders:
-        holder.get_legend().set_in_layout(True)
 
 
 def _fit_figure_legends(fig):
