@@ -30,7 +30,8 @@ def _drawn(fig):
 
 
 def overlapping_tick_labels(fig, axis="y"):
-    """[(axes index, label, label)] of neighbouring tick labels of ``fig`` whose boxes overlap."""
+    """[(axes index, label, label)] of neighbouring tick labels (major and minor) of ``fig``'s
+    ``axis`` ("x" or "y") whose boxes overlap."""
     renderer = _drawn(fig)
     bad = []
     for i, ax in enumerate(fig.axes):
@@ -39,10 +40,10 @@ def overlapping_tick_labels(fig, axis="y"):
         which = ax.yaxis if axis == "y" else ax.xaxis
         lo, hi = sorted(which.get_view_interval())
         labels = [(tick.label1, tick.label1.get_window_extent(renderer))
-                  for tick in which.get_major_ticks()
+                  for tick in which.get_major_ticks() + which.get_minor_ticks()
                   if lo <= tick.get_loc() <= hi and tick.label1.get_visible()
                   and tick.label1.get_text().strip()]
-        labels.sort(key=lambda item: (item[1].y0, item[1].x0))
+        labels.sort(key=lambda item: (item[1].y0, item[1].x0) if axis == "y" else item[1].x0)
         for (a, box_a), (b, box_b) in zip(labels, labels[1:]):
             if box_a.overlaps(box_b):
                 bad.append((i, a.get_text(), b.get_text()))
@@ -79,7 +80,7 @@ def _figure(name, layout):
     """The registered figure ``name`` as the book shows it (``wide``) or as phones get it."""
     if layout == "wide":
         return _wide(name)
-    return figures.REGISTRY[name].to_phone(web.copy_figure(_wide(name)))
+    return figures.load_all()[name].to_phone(web.copy_figure(_wide(name)))
 
 
 # ------------------------------------------------------------------- symlog tick labels
@@ -108,6 +109,17 @@ def test_symlog_tick_labels_of_the_pumping_explorer_frame_do_not_overlap(mass_ra
     fig = fig_consistent_pumping_frame(mass_ratio)
     assert fig.axes[0].get_ylim()[0] < 0  # the frames reach below zero: -0.01 and 0 and 0.01
     assert overlapping_tick_labels(fig) == []
+
+
+def test_log_axis_minor_labels_do_not_overlap_on_a_phone():
+    """A log axis spanning less than a decade labels its minor ticks (3 x 10^-3, 4 x 10^-3, ...);
+    in the narrow phone panel those labels ran into each other."""
+    fig = _figure("consistent-validation", "stacked")
+    assert any(ax.get_xscale() == "log" for ax in fig.axes)
+    assert overlapping_tick_labels(fig, "x") == []
+    wide = _figure("consistent-validation", "wide")
+    assert overlapping_tick_labels(wide, "x") == []
+    assert any(t.get_text() for t in wide.axes[0].get_xminorticklabels())  # kept where they fit
 
 
 # ------------------------------------------------------------------- legend rows on a phone

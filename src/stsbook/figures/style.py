@@ -33,7 +33,7 @@ from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.text import Text
 from matplotlib.transforms import blended_transform_factory
-from matplotlib.ticker import MaxNLocator
+from matplotlib.ticker import MaxNLocator, NullFormatter
 
 #: a word of a label: a whole ``$...$`` math group (with what sticks to it) or a plain word
 _WORD = re.compile(r"[^\s$]*\$[^$]*\$\S*|\S+")
@@ -266,6 +266,7 @@ def stack_panels(fig, order="rows", columns=1, panel_height=None, column_px=PHON
     fit_to_column(fig, column_px)
     if legend_rows:
         _fit_legend_rows(fig, *legend_rows)
+    _drop_crowded_minor_labels(fig)
     return fig
 
 
@@ -364,6 +365,25 @@ def _fit_legend_rows(fig, heights, holders):
             heights[row] = w / target
         grid.set_height_ratios(heights)
         fig.set_size_inches(fig.get_figwidth(), margins + target * sum(heights))
+
+
+def _drop_crowded_minor_labels(fig):
+    """Hide the minor tick labels of a log axis (matplotlib labels 2, 3, 5 x 10^n when the axis
+    spans few decades) whose tick labels overlap in the narrow phone panel."""
+    fig.draw_without_rendering()
+    for ax in fig.axes:
+        if not ax.axison or not ax.get_visible():
+            continue
+        for axis, start in ((ax.xaxis, "x0"), (ax.yaxis, "y0")):
+            if axis.get_scale() != "log" or not axis.get_visible():
+                continue
+            lo, hi = sorted(axis.get_view_interval())
+            boxes = sorted((t.label1.get_window_extent() for t in
+                            axis.get_major_ticks() + axis.get_minor_ticks()
+                            if lo <= t.get_loc() <= hi and t.label1.get_visible()
+                            and t.label1.get_text().strip()), key=lambda b: getattr(b, start))
+            if any(a.overlaps(b) for a, b in zip(boxes, boxes[1:])):
+                axis.set_minor_formatter(NullFormatter())
 
 
 def _fit_figure_legends(fig):
