@@ -152,3 +152,42 @@ def test_the_roll_lock_figure_on_a_phone_has_no_empty_band_around_its_legends():
     for ax in fig.axes:
         if ax.axison:
             assert ax.bbox.height >= 0.5 * fig.bbox.width - 1
+
+
+def test_a_one_panel_phone_figure_with_a_long_title_is_not_squashed_to_a_strip():
+    """The stacked panel gets the wide panel's aspect, labels included; a title broken onto
+    three lines left the axes of ``modes-frequency-curves`` about a third as tall as wide."""
+    fig = _figure("modes-frequency-curves", "stacked")
+    renderer = _drawn(fig)
+    panels = [ax for ax in fig.axes if ax.axison]
+    assert panels and all(ax.bbox.height >= 0.5 * fig.bbox.width - 1 for ax in panels)
+    assert len(panels[0].title.get_text().split("\n")) >= 3  # the long title is still there
+    assert not overlapping_tick_labels(fig, "y") and panels[0].get_tightbbox(renderer).y1 <= fig.bbox.y1 + 1
+
+
+def test_a_long_figure_title_with_math_fits_the_phone():
+    """Math source is longer than it is drawn, so one break by character count left the
+    ``nonlinear-roll-drive`` title wider than the phone's figure (the PNG grew past 684 px)."""
+    fig = Figure(figsize=(6.6, 4.0), layout="constrained")
+    for ax in fig.subplots(2, 1):
+        ax.plot([0, 1], [0, 1])
+    fig.suptitle(r"$m_s/m_t = 0.01$, $A_0/l_c = 0.2$, initial roll 1 deg, law ref4; "
+                 "dotted lines at 60 deg (tether slack at rest)", fontsize=9)
+    style.fit_to_column(fig)
+    style.stack_panels(fig, "rows")
+    renderer = _drawn(fig)
+    box = fig._suptitle.get_window_extent(renderer)
+    assert fig.bbox.x0 - 1 <= box.x0 and box.x1 <= fig.bbox.x1 + 1, (box, fig.bbox)
+    assert " ".join(fig._suptitle.get_text().split("\n")).startswith(r"$m_s/m_t = 0.01$, $A_0")
+
+
+def test_a_title_stays_inside_the_phone_figure_when_its_y_label_is_broken():
+    """Breaking the long y label of ``tether-sine-parts`` widens it and narrows the axes, which
+    left the title checked against the wider axes running past the figure's right edge."""
+    fig = _figure("tether-sine-parts", "stacked")
+    renderer = _drawn(fig)
+    titles = [ax.title for ax in fig.axes if ax.axison and ax.title.get_text()]
+    assert titles
+    for title in titles:
+        box = title.get_window_extent(renderer)
+        assert fig.bbox.x0 - 1 <= box.x0 and box.x1 <= fig.bbox.x1 + 1, title.get_text()

@@ -141,8 +141,17 @@ def _fill(text, fraction):
 
 def _wrap_long_labels(fig):
     """Break titles and axis labels wider (x) or taller (y) than their axes onto more lines,
-    and a figure title wider than the figure."""
+    and a figure title wider than the figure; a second pass catches a title that a broken y
+    label (wider now, so its axes narrower) left too wide."""
+    for _ in range(2):
+        if not _wrap_pass(fig):
+            break
+
+
+def _wrap_pass(fig):
+    """One pass of :func:`_wrap_long_labels` over the drawn figure; True when it broke a text."""
     fig.draw_without_rendering()
+    broke = False
     for ax in fig.axes:
         if not ax.get_visible():
             continue
@@ -157,17 +166,26 @@ def _wrap_long_labels(fig):
             room = getattr(box, along)
             if size > room:
                 _wrap(text, 0.95 * room / size)
-    title = fig._suptitle
-    if title is not None and title.get_visible() and "\n" not in title.get_text():
+                broke = True
+    title = fig._suptitle  # broken again, as one paragraph, while its lines are too wide
+    for _ in range(3):  # (math source is longer than it is drawn: a line may still be too wide)
+        if title is None or not title.get_visible() or not title.get_text().strip():
+            break
         size, room = title.get_window_extent().width, fig.bbox.width
-        if size > room:
-            _wrap(title, 0.95 * room / size)
+        if size <= room:
+            break
+        lines = title.get_text().split("\n")
+        _wrap(title, 0.95 * room / size * max(map(len, lines)) / len(" ".join(lines)))
+        broke = True
+    return broke
 
 
 def _wrap(text, fraction):
-    """Break a Text onto lines of ``fraction`` of its length, keeping the line it had."""
-    text._stsbook_one_line = text.get_text()
-    text.set_text(_fill(text.get_text(), fraction))
+    """Break a Text (its lines joined) onto lines of ``fraction`` of its length, keeping the
+    text it had."""
+    if not hasattr(text, "_stsbook_one_line"):
+        text._stsbook_one_line = text.get_text()
+    text.set_text(_fill(" ".join(text.get_text().split("\n")), fraction))
 
 
 def _unwrap(fig):
@@ -264,8 +282,8 @@ def stack_panels(fig, order="rows", columns=1, panel_height=None, column_px=PHON
     if fig.legends:
         _fit_figure_legends(fig)
     fit_to_column(fig, column_px)
-    if legend_rows:
-        _fit_legend_rows(fig, *legend_rows)
+    if columns == 1:
+        _fit_rows(fig, *(legend_rows or ([panel_height] * rows, [])))
     _drop_crowded_minor_labels(fig)
     return fig
 
@@ -289,7 +307,7 @@ def _crowding(ax, legend):
 def _legends_below(fig, cells, panel_height):
     """Move a legend that crowds its one-column panel into a row of its own right below it;
     return the panels' new cells (the legend rows hold no panel) and the legend rows
-    ``(heights, [(row, holder axes)])`` for :func:`_fit_legend_rows`, or None."""
+    ``(heights, [(row, holder axes)])`` for :func:`_fit_rows`, or None."""
     with warnings.catch_warnings():  # a legend too big for its panel is what is looked for
         warnings.filterwarnings("ignore", "constrained_layout not applied", UserWarning)
         fig.draw_without_rendering()
@@ -321,7 +339,7 @@ def _legends_below(fig, cells, panel_height):
         handles = old.legend_handles
         old.remove()
         # centred on the figure, not on the axes (which the panels' y labels push right), and
-        # left out of constrained layout (:func:`_fit_legend_rows` sizes its row to it): a
+        # left out of constrained layout (:func:`_fit_rows` sizes its row to it): a
         # legend wider than its axes would otherwise narrow every panel of the column
         holder.legend(handles, labels, loc="center", ncols=1, frameon=False, fontsize=size,
                       bbox_to_anchor=(0.5, 0.5),
@@ -336,26 +354,35 @@ def _legends_below(fig, cells, panel_height):
 LEGEND_ROW_PAD = 0.04
 
 
-def _fit_legend_rows(fig, heights, holders):
-    """Make each legend row of :func:`_legends_below` as tall as its legend (no empty band
-    around it) and each panel row ``heights[row]`` tall, labels included; the figure's
-    height follows."""
-    grid = holders[0][1].get_subplotspec().get_gridspec()
+def _fit_rows(fig, heights, holders):
+    """Make each legend row of :func:`_legends_below` (``holders``: [(row, holder axes)]) as
+    tall as its legend (no empty band around it) and each panel row of the one-column grid
+    ``heights[row]`` tall, labels included, with its axes at least half as tall as the figure is
+    wide (tall titles and labels do not squash it to a strip); the figure's height follows. A
+    figure without legend rows whose panels are tall enough is left as it is."""
     rows = {row for row, _ in holders}
+    panels = [ax for ax in fig.axes if ax.axison and ax.get_visible()
+              and ax.get_subplotspec() is not None]
+    if not panels:
+        return
+    ref = holders[0][1] if holders else panels[0]
+    ref_row = ref.get_subplotspec().rowspan.start
+    grid = ref.get_subplotspec().get_gridspec()
     engine = fig.get_layout_engine()
     h_pad = engine.get().get("h_pad", 0.0) if engine is not None else 0.0
+    panel = max(heights[r] for r in range(len(heights)) if r not in rows)
     for _ in range(4):
         fig.draw_without_rendering()
         # constrained layout shares the height ratios out over what the margins leave: inches
-        # of axes height per unit of ratio (``scale``), the same for every row; the panels
-        # get the scale that leaves each panel row its own height with its labels, their axes
-        # at least half as tall as the figure is wide (tall labels do not squash them)
-        scale = holders[0][1].bbox.height / fig.dpi / heights[holders[0][0]]
+        # of axes height per unit of ratio (``scale``), the same for every row
+        scale = ref.bbox.height / fig.dpi / heights[ref_row]
         margins = fig.get_figheight() - scale * sum(heights)
-        decorations = max((ax.get_tightbbox().height - ax.bbox.height) / fig.dpi
-                          for ax in fig.axes if ax.axison and ax.get_visible())
-        panel = max(heights[r] for r in range(len(heights)) if r not in rows)
-        target = max(panel - decorations - 2 * h_pad, 0.5 * fig.get_figwidth()) / panel
+        decorations = max((ax.get_tightbbox().height - ax.bbox.height) / fig.dpi for ax in panels)
+        natural = panel - decorations - 2 * h_pad
+        floor = 0.5 * fig.get_figwidth()
+        if not holders and min(ax.bbox.height for ax in panels) / fig.dpi >= floor - 0.02:
+            break
+        target = max(natural, floor) / panel
         wanted = {row: h.get_legend().get_window_extent().height / fig.dpi + 2 * LEGEND_ROW_PAD
                   for row, h in holders}
         if abs(target - scale) * panel < 0.02 and all(
