@@ -140,6 +140,26 @@ def test_broken_labels_keep_math_groups_whole():
         assert " ".join(lines) == text
 
 
+def test_a_title_on_two_lines_is_broken_to_fit_its_stacked_panel():
+    """A title already on two lines, wider than its phone panel, has its long line broken, keeps
+    the line break it had and its no-break spaces (U+00A0), and ends up within the panel."""
+    fig = Figure(figsize=(6.0, 3.3), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot([0, 1], [0, 1])
+    title = "driven at Omega = 4: ms/mt = 2, A0/lc = 0.05\ngrowth per orbit: chain 0.072, Eq.\u00a019 0.043"
+    ax.set_title(title)
+    style.stack_panels(fig)
+    fig.draw_without_rendering()
+    shown = ax.title.get_text()
+    assert shown.count("\n") > 1 and shown.replace("\n", " ") == title.replace("\n", " ")
+    lines = shown.split("\n")
+    assert "Eq.\u00a019" in shown and any(line.startswith("growth") for line in lines)
+    assert any(line.endswith("0.05") for line in lines)
+    assert ax.title.get_window_extent().width <= fig.bbox.width
+    style._unwrap(fig)
+    assert ax.title.get_text() == title
+
+
 def test_a_legend_crowding_its_stacked_panel_gets_a_row_below_it():
     fig = Figure(figsize=(6.6, 3.0), layout="constrained")
     left, right = fig.subplots(1, 2)

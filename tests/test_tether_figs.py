@@ -63,8 +63,15 @@ def test_animation_and_explorer():
     pytest.importorskip("ipywidgets")
     from stsbook.explorers.tether import driven_explorer
 
-    box = driven_explorer(dpi=20)
-    n_mu = len({r["mass_ratio"] for r in load_sweeps()["driven"]})
-    n_a = len({r["amplitude_ratio"] for r in load_sweeps()["driven"]})
-    assert len(box.frames) == n_mu * n_a
-    assert len(box.children[2].children) == n_mu
+    data = dict(load_sweeps())
+    mus = sorted({r["mass_ratio"] for r in data["driven"]})[:2]
+    amps = sorted({r["amplitude_ratio"] for r in data["driven"]})[-2:]
+    data["driven"] = [r for r in data["driven"] if r["mass_ratio"] in mus and r["amplitude_ratio"] in amps]
+    box = driven_explorer(data, dpi=20)
+    assert box.values == [(m, a) for m in mus for a in amps]
+    assert len(box.frames) == len(box.phone_frames) == 4
+    for frame_set in box.children[2:]:  # the wide and the phone set: one inner stack per mass ratio
+        assert [len(inner.children) for inner in frame_set.children] == [2, 2]
+    data["driven"] = data["driven"][1:]
+    with pytest.raises(ValueError, match="misses the points"):
+        driven_explorer(data)

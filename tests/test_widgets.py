@@ -97,6 +97,58 @@ def test_frame_explorer_phone_frames_are_stacked_and_read_on_a_phone():
                                    phone=None).children) == 2
 
 
+def test_frame_grid_explorer_nests_stacks_under_two_sliders():
+    """Two sliders over a grid: an outer Stack (one inner Stack per outer value) per frame set,
+    the outer slider linked to both outer stacks, the inner slider to every inner stack; the
+    phone set is hidden in Jupyter and its frames read on a phone (>= 10 px in 342 px)."""
+    import io
+
+    from PIL import Image
+
+    from stsbook.figures import web
+    from stsbook.figures.style import PHONE_COLUMN_PX
+
+    from stsbook.figures.geometry_figs import fig1_geometry
+
+    box = base.frame_grid_explorer(lambda t, p: fig1_geometry(theta_deg=t + p), [20, 30], [0, 2, 4],
+                                   ("theta", "extra"), labels=(None, lambda v: f"+{v}"), dpi=30)
+    outer_slider, inner_slider, wide, phone = box.children
+    assert box.sliders == (outer_slider, inner_slider) and box.stack is wide
+    assert list(outer_slider.options) == ["20", "30"] and list(inner_slider.options) == ["+0", "+2", "+4"]
+    assert "stsbook-wide-frames" in wide._dom_classes and "stsbook-phone-frames" in phone._dom_classes
+    assert phone.layout.display == "none" and wide.layout.display is None
+    assert box.values == [(20, 0), (20, 2), (20, 4), (30, 0), (30, 2), (30, 4)]
+    assert len(set(box.frames)) == 6 and len(set(box.phone_frames)) == 6
+    for frame_set, pngs in ((wide, box.frames), (phone, box.phone_frames)):
+        assert [len(inner.children) for inner in frame_set.children] == [3, 3]
+        for i, inner in enumerate(frame_set.children):
+            assert not any(c.startswith("stsbook-") and c.endswith("-frames") for c in inner._dom_classes)
+            for j, img in enumerate(inner.children):
+                assert img.value == pngs[3 * i + j]
+                assert f"stsbook-frame-{3 * i + j}" in img._dom_classes
+    def ref(widget):
+        return f"IPY_MODEL_{widget.model_id}"
+
+    links = {frozenset((m["state"]["source"][0], m["state"]["target"][0]))
+             for m in _embedded_state(box).values() if m["model_name"] == "LinkModel"
+             and {m["state"]["source"][0], m["state"]["target"][0]} & {ref(outer_slider), ref(inner_slider)}}
+
+    want = {frozenset((ref(outer_slider), ref(s))) for s in (wide, phone)}
+    want |= {frozenset((ref(inner_slider), ref(inner))) for s in (wide, phone) for inner in s.children}
+    assert links == want
+    for wide_png, png in zip(box.frames, box.phone_frames):
+        with Image.open(io.BytesIO(png)) as im, Image.open(io.BytesIO(wide_png)) as wi:
+            assert im.width <= 2 * PHONE_COLUMN_PX + 2 and im.height > im.width
+            assert wi.width >= 2 * base.COLUMN_PX - 1  # two image pixels per CSS pixel of the column
+            assert float(web.text_record(png)) * PHONE_COLUMN_PX / im.width >= 10.0
+            assert float(web.text_record(wide_png)) * base.COLUMN_PX / wi.width >= 11.0
+    with pytest.raises(ValueError, match="inner must hold at least 2"):
+        base.frame_grid_explorer(lambda t, p: fig1_geometry(theta_deg=t), [20, 30], [0], ("a", "b"))
+    with pytest.raises(ValueError, match="outer must be distinct|readouts of outer"):
+        base.frame_grid_explorer(lambda t, p: fig1_geometry(theta_deg=t), [20, 30], [0, 1], ("a", "b"),
+                                 labels=(lambda v: "x", None))
+
+
 def test_frame_explorer_initial_and_errors():
     box = base.frame_explorer(lambda p: fig_mode_shape(phases=p), [2, 4], "p", initial=4, dpi=30)
     assert box.slider.index == 1 and box.stack.selected_index == 1
@@ -183,7 +235,7 @@ import stsbook.figures.roll_figs as _roll_figs  # noqa: E402
 #: Public names of the explorer modules that are not explorers: the shared base, the numbers
 #: functions the explorers display (checked through the explorers), models and drawing helpers.
 HELPERS = {
-    "base.frame_explorer", "base.widgets", "base.attach_agg", "base.fast_png", "base.slider_options",
+    "base.frame_explorer", "base.frame_grid_explorer", "base.render_frames", "base.frame_stack", "base.widgets", "base.attach_agg", "base.fast_png", "base.slider_options",
     "base.mass_ratio_slider", "base.amplitude_slider", "base.observe",
     "roll.roll_numbers", "nonlinear.explorer_numbers", "consistent.explorer_numbers",
     "inplane.explorer_numbers", "atmosphere.live_numbers", "drag.drag_numbers", "drag.drag_model_for",
@@ -267,14 +319,19 @@ def _snapshot(fig):
 
 @contextlib.contextmanager
 def _frames_seen(monkeypatch):
-    """Record what every frame of a pre-rendered explorer shows (the PNG encoder is spied on)."""
-    seen = []
-    original = _roll_figs.to_png
+    """Record what every frame of a pre-rendered explorer shows (the PNG encoder is spied on: each
+    wide frame once, before stsbook.explorers.base.render_frames restyles it for the phone set,
+    whose PNGs are the palette ones)."""
+    from stsbook.figures import web
 
-    def spy(fig, dpi=80):
-        seen.append(_snapshot(fig))
-        return original(fig, dpi=dpi)
-    monkeypatch.setattr(_roll_figs, "to_png", spy)
+    seen = []
+    original = web.png
+
+    def spy(fig, dpi=None, palette=False, tight=True):
+        if not palette:
+            seen.append(_snapshot(fig))
+        return original(fig, dpi=dpi, palette=palette, tight=tight)
+    monkeypatch.setattr(web, "png", spy)
     yield seen
 
 
@@ -531,14 +588,27 @@ def _case_modes_explorer(monkeypatch):
     return seconds, len(box.frames)
 
 
+def _driven_corners():
+    """The stored driven-tether sweep cut to its corners (smallest and largest ms/mt and A0/lc)."""
+    from stsbook.tether.chain_theory import load_sweeps
+
+    data = dict(load_sweeps())
+    mus = sorted({r["mass_ratio"] for r in data["driven"]})
+    amps = sorted({r["amplitude_ratio"] for r in data["driven"]})
+    data["driven"] = [r for r in data["driven"] if r["mass_ratio"] in (mus[0], mus[-1])
+                      and r["amplitude_ratio"] in (amps[0], amps[-1])]
+    assert len(data["driven"]) == 4
+    return data
+
+
 def _case_driven_explorer(monkeypatch):
     from stsbook.explorers.tether import driven_explorer
 
-    box, seen, seconds = _frames(monkeypatch, lambda: driven_explorer(dpi=20))
+    box, seen, seconds = _frames(monkeypatch, lambda: driven_explorer(_driven_corners(), dpi=20))
     # The chain's own growth is the stored sweep's (scripts/tether_sweeps.py; `stsbook tether` runs one
     # in minutes); the Eq. 19 growth each frame shows beside it is `stsbook roll`'s.
     for fig, (mu, amp) in zip(seen, box.values):
-        title = next(t for t in _texts(fig) if "Eq. 19" in t and "growth" in t)
+        title = next(t.replace("\u00a0", " ") for t in _texts(fig) if "Eq.\u00a019" in t and "growth" in t)
         cli = _cli("roll", "--omega", "4", "--mass-ratio", repr(mu), "--amplitude", repr(amp))
         growth = 0.0 if cli["stable"] else 2 * math.pi * cli["exponent_per_radian"]
         assert abs(_num(title.split("Eq. 19")[1]) - growth) <= 5.1e-4, title

@@ -50,7 +50,10 @@
 
   // Frames are fetched when first shown (a reader who does not slide loads one frame).
   // Only images that are shown: nested stacks (an outer slider choosing an inner stack)
-  // keep their hidden children unloaded.
+  // keep their hidden children unloaded, and a stack inside a hidden frame set (the phone set
+  // on a desktop, say) loads nothing until its set is shown.
+  function shown(el) { return el.isConnected && !el.closest("[hidden]"); }
+
   function reveal(el) {
     var imgs = el.tagName === "IMG" ? [el] : Array.prototype.slice.call(el.querySelectorAll("img"));
     imgs.forEach(function (img) {
@@ -108,7 +111,8 @@
       var active = function () { return !mq || (role === "phone") === mq.matches; };
       var show = function (i) {
         el.hidden = !active();
-        kids.forEach(function (k, j) { k.hidden = (j !== i); if (j === i && !el.hidden) { reveal(k); } });
+        kids.forEach(function (k, j) { k.hidden = (j !== i); });
+        if (shown(el)) { reveal(el); }
       };
       bus.on(id, "selected_index", show);
       bus.set(id, "selected_index", s.selected_index === null ? 0 : s.selected_index);
@@ -193,7 +197,9 @@
     });
   }
 
-  // Frames get alt text naming the parameter value of the slider that selects them.
+  // Frames get alt text naming the parameter values of the sliders that select them: each
+  // child of a linked stack records "<parameter> = <value>", and an image's alt text joins the
+  // records of its ancestors, outer slider first ("ms/mt = 2, A0/lc = 0.05").
   function describeFrames(state, bus, root) {
     root.querySelectorAll(".stsbook-slider").forEach(function (wrap) {
       var sid = wrap.getAttribute("data-widget-model");
@@ -206,13 +212,19 @@
         var stack = root.querySelector('[data-widget-model="' + other[0] + '"]');
         if (!stack) { return; }
         Array.prototype.forEach.call(stack.children, function (frame, i) {
-          var img = frame.tagName === "IMG" ? frame : frame.querySelector("img");
-          if (img && wrap.stsbookLabels[i] !== undefined) {
-            img.alt = "Figure for " + (wrap.stsbookDescription ? wrap.stsbookDescription + " = " : "") +
-                      wrap.stsbookLabels[i];
+          if (wrap.stsbookLabels[i] !== undefined) {
+            frame.setAttribute("data-stsbook-value", (wrap.stsbookDescription ? wrap.stsbookDescription +
+                               " = " : "") + wrap.stsbookLabels[i]);
           }
         });
       });
+    });
+    root.querySelectorAll("img").forEach(function (img) {
+      var parts = [];
+      for (var a = img; a && a !== root.parentElement; a = a.parentElement) {
+        if (a.hasAttribute("data-stsbook-value")) { parts.unshift(a.getAttribute("data-stsbook-value")); }
+      }
+      if (parts.length) { img.alt = "Figure for " + parts.join(", "); }
     });
   }
 
@@ -231,11 +243,8 @@
       root.classList.add("jupyter-widgets", "stsbook-widget");
       sub.appendChild(root);
       script.parentNode.insertBefore(sub, script);
-      if (root.tagName === "IMG") { reveal(root); }
-      root.querySelectorAll("img[data-src]").forEach(function (img) {
-        if (!img.closest(".stsbook-stack")) { reveal(img); }  // stacks reveal their own
-      });
       link(state, bus, root);
+      reveal(root);  // the images shown once the links have chosen every stack's frame
       describeFrames(state, bus, root);
     });
   }

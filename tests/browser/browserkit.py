@@ -155,6 +155,10 @@ class FrameExplorer:
     initial_index: int
     frame_sha256: tuple
     description: str = ""
+    #: the phone frame set's stack that the same slider moves (stsbook.explorers.base: shown
+    #: instead of this one under the phone media query), and its frames; empty without one
+    phone_stack_id: str = ""
+    phone_frame_sha256: tuple = ()
 
     @property
     def test_id(self):
@@ -187,12 +191,45 @@ def _shown_at_load(state, root, path):
     return True
 
 
+def _frame_set(state, root, path):
+    """(kind, path of the set's stack) of the frame set holding the model at ``path``: the
+    nearest model on the way from ``root`` whose CSS class is ``stsbook-wide-frames`` or
+    ``stsbook-phone-frames``; (None, None) outside any set."""
+    mid, found = root, (None, None)
+    for depth in range(len(path) + 1):
+        classes = state[mid]["state"].get("_dom_classes") or ()
+        for kind in ("wide", "phone"):
+            if f"stsbook-{kind}-frames" in classes:
+                found = (kind, path[:depth])
+        if depth < len(path):
+            mid = _ref(state[mid]["state"]["children"][path[depth]])
+    return found
+
+
+def _frame_hashes(state, kid, docname, base):
+    """SHA-256 of each Image frame of the Stack ``kid``."""
+    frames = []
+    for child in state[kid]["state"]["children"]:
+        img = state[_ref(child)]
+        if img["model_name"] != "ImageModel":
+            raise ValueError(f"{docname}: stack {kid} holds a {img['model_name']}, not an Image")
+        data = _buffer_bytes(img, "value", base)
+        if data is None:
+            raise ValueError(f"{docname}: image {_ref(child)} has no embedded value")
+        frames.append(hashlib.sha256(data).hexdigest())
+    return tuple(frames)
+
+
 def frame_explorers(docname, html_text):
-    """Every slider -> Stack jslink under a displayed view of the page, as :class:`FrameExplorer`."""
+    """Every slider -> Stack jslink under a displayed view of the page, as :class:`FrameExplorer`.
+
+    A stack of the phone frame set is not an explorer of its own: it is the ``phone_*`` part of
+    the wide stack that the same slider moves at the same place in the wide set."""
     state = widget_state(html_text)
     found = []
     for root in widget_views(html_text):
         paths = _paths(state, root)
+        linked = []
         for mid, model in state.items():
             if model["model_name"] not in ("LinkModel", "DirectionalLinkModel"):
                 continue
@@ -201,11 +238,17 @@ def frame_explorers(docname, html_text):
             slider = [e for e in ends if e[0] in paths and "Slider" in state[e[0]]["model_name"]]
             stack = [e for e in ends if e[0] in paths and state[e[0]]["model_name"] == "StackModel"
                      and e[1] == "selected_index"]
-            if not (slider and stack):
-                continue
-            (sid, sattr), (kid, _) = slider[0], stack[0]
+            if slider and stack:
+                linked.append((slider[0], stack[0][0]))
+        phone = {}
+        for (sid, _), kid in linked:
+            kind, set_path = _frame_set(state, root, paths[kid])
+            if kind == "phone":  # keyed by the slider, the set's parent and the place in the set
+                phone[(sid, set_path[:-1], paths[kid][len(set_path):])] = kid
+        for (sid, sattr), kid in linked:
             children = [state[_ref(c)]["model_name"] for c in state[kid]["state"]["children"]]
-            if "stsbook-phone-frames" in (state[kid]["state"].get("_dom_classes") or ()):
+            kind, set_path = _frame_set(state, root, paths[kid])
+            if kind == "phone":
                 continue  # the phone frame set of an explorer, shown instead on a phone only
             if "StackModel" in children or not _shown_at_load(state, root, paths[kid]):
                 # an outer stack of stacks, or an inner stack hidden by it at load: the frames
@@ -215,18 +258,13 @@ def frame_explorers(docname, html_text):
                 raise ValueError(f"{docname}: slider {sid} is linked by {sattr!r}; expected 'index'")
             s = state[sid]["state"]
             labels = tuple(s.get("_options_labels") or ())
-            frames = []
-            for child in state[kid]["state"]["children"]:
-                img = state[_ref(child)]
-                if img["model_name"] != "ImageModel":
-                    raise ValueError(f"{docname}: stack {kid} holds a {img['model_name']}, not an Image")
-                data = _buffer_bytes(img, "value", html_path(docname).parent)
-                if data is None:
-                    raise ValueError(f"{docname}: image {_ref(child)} has no embedded value")
-                frames.append(hashlib.sha256(data).hexdigest())
+            base = html_path(docname).parent
+            twin = (phone.get((sid, set_path[:-1], paths[kid][len(set_path):]), "") if kind == "wide"
+                    else "")
             found.append(FrameExplorer(docname, len(found), root, sid, kid, paths[sid], paths[kid], labels,
-                                       int(s.get("index", 0)), tuple(frames),
-                                       str(s.get("description") or "")))
+                                       int(s.get("index", 0)), _frame_hashes(state, kid, docname, base),
+                                       str(s.get("description") or ""), twin,
+                                       _frame_hashes(state, twin, docname, base) if twin else ()))
     return found
 
 

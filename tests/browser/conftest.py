@@ -80,6 +80,14 @@ def desktop_context(browser):
     ctx.close()
 
 
+@pytest.fixture
+def mobile_context(browser):
+    """A fresh 390-px phone context (:data:`MOBILE`), empty storage."""
+    ctx = browser.new_context(service_workers="block", **MOBILE)
+    yield ctx
+    ctx.close()
+
+
 # ----------------------------------------------------------------------------- the built book
 
 

@@ -220,23 +220,16 @@ def _smallest_text_px(path):
     return None if value is None else float(value)
 
 
-#: Known gap (issue 15, open): the free-tether chapter's two-slider driven explorer
-#: (stsbook.explorers.tether.driven_explorer) has no phone frame set and no text record yet, so
-#: its frames fail this check on a phone. Strict: once it is fixed this entry must go.
-KNOWN_PHONE_GAPS = {("book/free_tether", "mobile")}
-
-
 @pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("docname", PAGE_PARAMS)
-def test_figure_text_reads_on_screen(docname, kind, visits, request):
-    if (docname, kind) in KNOWN_PHONE_GAPS:
-        request.applymarker(pytest.mark.xfail(strict=True, reason="driven-tether frames: no phone set yet"))
+def test_figure_text_reads_on_screen(docname, kind, visits):
     """Smallest text of each figure as shown: its height in the image's pixels, times the shown
     width over the image's width (the browser's natural and rendered sizes of the chosen source).
-    On the phone, the explorer frames shown (the phone frame set) are checked too."""
+    The explorer frames shown are checked too: the wide frame set at 1280 px, the phone set at
+    390 px (both carry the record: stsbook.explorers.base.render_frames)."""
     v = visits.get(docname, kind)
     bad = []
-    for img, path in _figure_images(v, frames=kind == "mobile"):
+    for img, path in _figure_images(v, frames=True):
         name = path.name[:12]
         if not path.is_file():
             bad.append(f"{name}: {img['src']} is not a file of the built book")

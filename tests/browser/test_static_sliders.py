@@ -38,6 +38,15 @@ async (stack) => {
 }
 """
 
+#: (images shown, images fetched) of a stack: a frame set that is not for this screen shows none
+#: and fetches none (its frames keep their URL in data-src)
+_SHOWN_AND_FETCHED = """stack => [
+  Array.from(stack.querySelectorAll('img')).filter(i => i.getClientRects().length > 0).length,
+  Array.from(stack.querySelectorAll('img')).filter(i => i.getAttribute('src')).length]"""
+
+_SHOWN_ALT = """stack => Array.from(stack.querySelectorAll('img')).filter(i => i.getClientRects().length > 0)
+                      .map(i => i.alt).join(' | ')"""
+
 _VIEW_RENDERED = """id => Array.from(document.querySelectorAll(
     'script[type="application/vnd.jupyter.widget-view+json"]')).some(s =>
     JSON.parse(s.textContent).model_id === id && s.previousElementSibling &&
@@ -54,8 +63,10 @@ def _open(page, book_url, e):
     return slider, stack
 
 
-def _expect_frame(page, e, slider, stack, i, how):
-    """The readout, the slider's spoken value and the image shown all name frame i."""
+def _expect_frame(page, e, slider, stack, i, how, frames=None):
+    """The readout, the slider's spoken value, the image shown and its alt text all name frame i
+    (of ``frames``: the wide set's by default)."""
+    frames = e.frame_sha256 if frames is None else frames
     readout, handle = slider.locator("output"), slider.locator('input[type="range"]')
     page.wait_for_function("([el, text]) => el.textContent.trim() === text",
                            arg=[readout.element_handle(), e.labels[i]], timeout=5000)
@@ -65,12 +76,25 @@ def _expect_frame(page, e, slider, stack, i, how):
         f"of {e.description!r}")
     for _ in range(50):
         sha = stack.evaluate(_SHOWN_SHA)
-        if sha == e.frame_sha256[i]:
+        if sha == frames[i]:
+            alt = stack.evaluate(_SHOWN_ALT)
+            assert f"{e.description} = {e.labels[i]}" in alt, (
+                f"{e.test_id}: after {how} the frame shown has the alt text {alt!r}, which does not "
+                f"name {e.description} = {e.labels[i]}")
             return
         page.wait_for_timeout(100)
-    which = e.frame_sha256.index(sha) if sha in e.frame_sha256 else sha
+    which = frames.index(sha) if sha in frames else sha
     pytest.fail(f"{e.test_id}: after {how} the slider reads {e.labels[i]!r} (frame {i}) "
                 f"but the figure shown is frame {which}")
+
+
+def _expect_hidden_set(page, e, stack_id, how):
+    """The frame set of the other screen width shows no image and has fetched none."""
+    other = page.locator(f'[data-widget-model="{stack_id}"]')
+    assert other.count() == 1, f"{e.test_id}: stack {stack_id} drawn {other.count()} times"
+    shown, fetched = other.evaluate(_SHOWN_AND_FETCHED)
+    assert (shown, fetched) == (0, 0), (f"{e.test_id}: after {how} the frame set for the other screen "
+                                        f"shows {shown} and has fetched {fetched} images")
 
 
 def test_the_book_has_kernel_free_explorers():
@@ -114,11 +138,62 @@ def test_static_slider_shows_the_matching_frame(explorer, book_url, desktop_cont
         page.mouse.move(box["x"] + box["width"] + 20, y, steps=12)
         page.mouse.up()
         expect(n - 1, "dragging the handle to the right end")
+        if e.phone_stack_id:
+            _expect_hidden_set(page, e, e.phone_stack_id, "sliding at 1280 px")
     finally:
         page.close()
     new = log.page_errors[errors_at_load:]
     assert not new, f"{e.test_id}: page errors while sliding: {new}"
     assert not log.offsite, f"{e.test_id}: requests to other hosts: {log.offsite}"
+
+
+PHONE_EXPLORERS = ([p for p in EXPLORERS if p.values[0] is not None and p.values[0].phone_stack_id]
+                   or [pytest.param(None, id="none-found")])
+
+
+def test_explorers_have_phone_frames():
+    """Every kernel-free explorer of the book has a phone frame set (issue 15: frames that read
+    on a phone): stsbook.explorers.base.frame_explorer / frame_grid_explorer with ``phone=``."""
+    without = [p.values[0].test_id for p in EXPLORERS if p.values[0] is not None and not p.values[0].phone_stack_id]
+    assert not without, f"explorers without a phone frame set: {without}"
+
+
+@pytest.mark.parametrize("explorer", PHONE_EXPLORERS)
+def test_phone_slider_shows_the_matching_phone_frame(explorer, book_url, mobile_context):
+    """At 390 px the phone frame set is shown and moved by the slider (keyboard and touch drag),
+    while the wide set shows and fetches nothing."""
+    assert explorer is not None, "no kernel-free explorer with a phone frame set in the built book"
+    e = explorer
+    n = len(e.frame_sha256)
+    assert len(e.phone_frame_sha256) == n, f"{e.test_id}: {len(e.phone_frame_sha256)} phone frames for {n}"
+    assert set(e.phone_frame_sha256).isdisjoint(e.frame_sha256), f"{e.test_id}: phone frames are wide ones"
+    log = PageLog()
+    page = log.attach(mobile_context.new_page())
+    try:
+        slider, _ = _open(page, book_url, e)
+        phone = page.locator(f'[data-widget-model="{e.phone_stack_id}"]')
+        handle = slider.locator('input[type="range"]')
+        slider.scroll_into_view_if_needed()
+        errors_at_load = len(log.page_errors)
+
+        def expect(i, how):
+            _expect_frame(page, e, slider, phone, i, how, frames=e.phone_frame_sha256)
+
+        expect(e.initial_index, "loading the page")
+        handle.focus()
+        page.keyboard.press("Home")
+        expect(0, "Home")
+        for i in range(1, n):
+            page.keyboard.press("ArrowRight")
+            expect(i, f"{i} x ArrowRight")
+        box = handle.bounding_box()
+        page.touchscreen.tap(box["x"] + 2, box["y"] + box["height"] / 2)
+        expect(0, "a tap at the left end of the track")
+        _expect_hidden_set(page, e, e.stack_id, "sliding at 390 px")
+    finally:
+        page.close()
+    new = log.page_errors[errors_at_load:]
+    assert not new, f"{e.test_id}: page errors while sliding: {new}"
 
 
 @pytest.mark.parametrize("docname", PAGES)

@@ -3,7 +3,8 @@
 Works without a kernel: every (ms/mt, A0/lc) frame is pre-rendered from the stored sweep
 (:func:`stsbook.tether.chain_theory.load_sweeps`); one Stack per mass ratio switches on the
 amplitude slider, an outer Stack on the mass-ratio slider, both joined by ``jslink`` so the
-static HTML keeps them working.
+static HTML keeps them working (:func:`stsbook.explorers.base.frame_grid_explorer`, with a
+phone frame set beside the wide one).
 """
 from __future__ import annotations
 
@@ -24,22 +25,26 @@ def render_driven_frame(rec, data):
     Returns
     -------
     matplotlib.figure.Figure
-        The frame (drawn with :func:`stsbook.figures.tether_figs.draw_envelope`).
+        The frame (drawn with :func:`stsbook.figures.tether_figs.draw_envelope`), fitted to the
+        book's column (:func:`stsbook.figures.style.fit_to_column`: no text below 11 px on screen).
     """
     from matplotlib.figure import Figure
 
+    from stsbook.figures.style import fit_to_column
     from stsbook.figures.tether_figs import draw_envelope
 
     fig = Figure(figsize=(6.0, 3.3), layout="constrained")
     ax = fig.add_subplot()
     draw_envelope(ax, rec, f"driven at Omega = {data['drive_omega']:g}: ms/mt = {rec['mass_ratio']:g}, "
-                           f"A0/lc = {rec['amplitude_ratio']:g}; growth chain {rec['chain_growth']:.3f}, "
-                           f"Eq. 19 {rec['eq19_growth']:.3f} /orbit")
-    ax.legend(fontsize=7, loc="upper left")
-    return fig
+                           f"A0/lc = {rec['amplitude_ratio']:g}\ngrowth per orbit: chain "
+                           f"{rec['chain_growth']:.3f}, Eq.\u00a019 {rec['eq19_growth']:.3f}")
+    # beside the axes, where it hides no envelope (the chain's lies along the top at small A0/lc);
+    # the phone layout moves it below the panel
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    return fit_to_column(fig)
 
 
-def driven_explorer(data=None, dpi=50):
+def driven_explorer(data=None, dpi=72):
     """Two sliders (ms/mt, A0/lc) over pre-rendered frames of the stored driven-tether sweep.
 
     Parameters
@@ -47,22 +52,22 @@ def driven_explorer(data=None, dpi=50):
     data : dict, optional
         The stored sweep (default :func:`stsbook.tether.chain_theory.load_sweeps`).
     dpi : int
-        Resolution of the frames.
+        Lowest resolution of the wide frames (:func:`stsbook.explorers.base.frame_grid_explorer`
+        draws them at two image pixels per CSS pixel of the book's column, and a phone set).
 
     Returns
     -------
     ipywidgets.VBox
-        ``[ms/mt slider, A0/lc slider, Stack of Stacks of Image]``, linked in the browser;
-        ``.frames`` holds the PNG bytes, ``.values`` the ``(mass_ratio, amplitude_ratio)`` pairs.
+        ``[ms/mt slider, A0/lc slider, wide Stack of Stacks, phone Stack of Stacks]``, linked in
+        the browser; ``.frames`` holds the wide PNG bytes, ``.phone_frames`` the phone ones,
+        ``.values`` the ``(mass_ratio, amplitude_ratio)`` pairs.
 
     Raises
     ------
     ValueError
         When the sweep misses a point of its mass-ratio x amplitude grid.
     """
-    import ipywidgets as w
-
-    from stsbook.figures.roll_figs import to_png
+    from stsbook.explorers.base import frame_grid_explorer
     from stsbook.tether.chain_theory import load_sweeps
 
     data = data or load_sweeps()
@@ -73,29 +78,5 @@ def driven_explorer(data=None, dpi=50):
     missing = [(m, a) for m in mus for a in amps if (m, a) not in table]
     if missing:
         raise ValueError(f"the driven sweep misses the points {missing}")
-    amp_slider = w.SelectionSlider(options=[f"{a:g}" for a in amps], description="A0/lc",
-                                   style={"description_width": "initial"},
-                                   layout=w.Layout(width="min(100%, 480px)"))
-    mu_slider = w.SelectionSlider(options=[f"{m:g}" for m in mus], description="ms/mt",
-                                  style={"description_width": "initial"},
-                                  layout=w.Layout(width="min(100%, 480px)"))
-    inner = []
-    frames = []
-    for i, m in enumerate(mus):
-        images = []
-        for j, a in enumerate(amps):
-            png = to_png(render_driven_frame(table[(m, a)], data), dpi=dpi)
-            frames.append(png)
-            img = w.Image(value=png, format="png", layout=w.Layout(width="100%", max_width="760px"))
-            img.add_class(f"stsbook-frame-{i * len(amps) + j}")
-            images.append(img)
-        stack = w.Stack(images, selected_index=0)
-        w.jslink((amp_slider, "index"), (stack, "selected_index"))
-        inner.append(stack)
-    outer = w.Stack(inner, selected_index=0)
-    w.jslink((mu_slider, "index"), (outer, "selected_index"))
-    box = w.VBox([mu_slider, amp_slider, outer])
-    box.add_class("stsbook-frame-explorer")
-    box.frames = frames
-    box.values = [(m, a) for m in mus for a in amps]
-    return box
+    return frame_grid_explorer(lambda m, a: render_driven_frame(table[(m, a)], data), mus, amps,
+                               ("ms/mt", "A0/lc"), dpi=dpi)

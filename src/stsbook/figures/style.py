@@ -35,8 +35,9 @@ from matplotlib.text import Text
 from matplotlib.transforms import blended_transform_factory
 from matplotlib.ticker import MaxNLocator, NullFormatter
 
-#: a word of a label: a whole ``$...$`` math group (with what sticks to it) or a plain word
-_WORD = re.compile(r"[^\s$]*\$[^$]*\$\S*|\S+")
+#: a word of a label, for line breaking: a run of non-spaces, with a $...$ group kept whole; a
+#: no-break space (U+00A0) joins, as in "Eq.\u00a019"
+_WORD = re.compile(r"[^ \t\n$]*\$[^$]*\$[^ \t\n]*|[^ \t\n]+")
 
 #: CSS width of the Jupyter Book content column at a 1280-px window
 COLUMN_PX = 688
@@ -160,32 +161,42 @@ def _wrap_pass(fig):
                             (ax._right_title, "width"), (ax.xaxis.label, "width"),
                             (ax.yaxis.label, "height")):
             label = text.get_text()
-            if not label.strip() or "\n" in label or not text.get_visible():
+            if not label.strip() or not text.get_visible():
                 continue
             size = getattr(text.get_window_extent(), along)
             room = getattr(box, along)
             if size > room:
                 _wrap(text, 0.95 * room / size)
                 broke = True
-    title = fig._suptitle  # broken again, as one paragraph, while its lines are too wide
+    title = fig._suptitle  # broken again while a line is too wide
     for _ in range(3):  # (math source is longer than it is drawn: a line may still be too wide)
         if title is None or not title.get_visible() or not title.get_text().strip():
             break
         size, room = title.get_window_extent().width, fig.bbox.width
         if size <= room:
             break
-        lines = title.get_text().split("\n")
-        _wrap(title, 0.95 * room / size * max(map(len, lines)) / len(" ".join(lines)))
+        _wrap(title, 0.95 * room / size)
         broke = True
     return broke
 
 
 def _wrap(text, fraction):
-    """Break a Text (its lines joined) onto lines of ``fraction`` of its length, keeping the
-    text it had."""
+    """Break a Text onto lines of ``fraction`` of its length, keeping the text it had first.
+
+    A text already on several lines (its own line breaks, or an earlier pass's) has its longest
+    line as its length: each line longer than ``fraction`` of it is broken in turn, the others
+    are kept.
+    """
+    original = text.get_text()
     if not hasattr(text, "_stsbook_one_line"):
-        text._stsbook_one_line = text.get_text()
-    text.set_text(_fill(" ".join(text.get_text().split("\n")), fraction))
+        text._stsbook_one_line = original
+    if "\n" not in original:
+        text.set_text(_fill(original, fraction))
+        return
+    lines = original.split("\n")
+    limit = max(1, int(max(len(line) for line in lines) * fraction))
+    text.set_text("\n".join(_fill(line, limit / len(line)) if len(line) > limit else line
+                            for line in lines))
 
 
 def _unwrap(fig):
