@@ -97,6 +97,31 @@ def test_frame_explorer_phone_frames_are_stacked_and_read_on_a_phone():
                                    phone=None).children) == 2
 
 
+def test_wide_frames_read_at_11_px_in_the_column():
+    """A frame fills the book's column (width 100%, 688 px at 1280): a figure drawn with 5-pt text
+    and 4.5-pt ticks still shows its smallest text at >= 11 px there (render_frames fits it)."""
+    import io
+
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    from stsbook.figures import web
+
+    def render(k):
+        fig = Figure(figsize=(8.0, 3.0), layout="constrained")
+        ax = fig.add_subplot()
+        ax.plot([0, 1], [0, k])
+        ax.set_title(f"k = {k}", fontsize=5)
+        ax.tick_params(labelsize=4.5)
+        return fig
+
+    frames, phone = base.render_frames(render, [1, 2], phone=None)
+    assert phone == []
+    for png in frames:
+        with Image.open(io.BytesIO(png)) as im:
+            assert float(web.text_record(png)) * base.COLUMN_PX / im.width >= 11.0
+
+
 def test_frame_grid_explorer_nests_stacks_under_two_sliders():
     """Two sliders over a grid: an outer Stack (one inner Stack per outer value) per frame set,
     the outer slider linked to both outer stacks, the inner slider to every inner stack; the

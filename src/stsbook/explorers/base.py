@@ -208,8 +208,10 @@ def _phone_png(fig, order, columns):
 def render_frames(render, values, *, dpi=72, phone="rows", phone_columns=1):
     """Draw ``render(value)`` for each value into a wide PNG and, unless ``phone`` is None, a phone PNG.
 
-    Each figure is drawn once wide, at no fewer than two image pixels per CSS pixel of the book's
-    text column (``2 * COLUMN_PX`` across the figure's width), then restyled in place with its
+    Each figure is fitted to the book's text column (:func:`stsbook.figures.style.fit_to_column`:
+    a frame is shown as wide as the column, so its text must read at that width, >= 11 px) and
+    drawn once wide, at no fewer than two image pixels per CSS pixel of the column
+    (``2 * COLUMN_PX`` across the figure's width), then restyled in place with its
     panels stacked (:func:`stsbook.figures.phone_layout`; same data, nothing recomputed) and drawn
     again at two image pixels per CSS pixel of a phone's column. Both PNGs carry the smallest-text
     record of :func:`stsbook.figures.web.png`, which the browser tests read.
@@ -235,10 +237,11 @@ def render_frames(render, values, *, dpi=72, phone="rows", phone_columns=1):
         The phone PNGs, one per value (empty when ``phone`` is None).
     """
     from stsbook.figures import web
+    from stsbook.figures.style import fit_to_column
 
     frames, phone_frames = [], []
     for v in values:
-        fig = render(v)
+        fig = fit_to_column(render(v))  # a frame fills the column: its text must read there
         frames.append(web.png(fig, dpi=max(dpi, 2 * COLUMN_PX / fig.get_figwidth()), tight=False))
         if phone is not None:  # the same figure, restyled: the data are drawn once
             phone_frames.append(_phone_png(fig, phone, phone_columns))

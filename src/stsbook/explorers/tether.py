@@ -25,12 +25,11 @@ def render_driven_frame(rec, data):
     Returns
     -------
     matplotlib.figure.Figure
-        The frame (drawn with :func:`stsbook.figures.tether_figs.draw_envelope`), fitted to the
-        book's column (:func:`stsbook.figures.style.fit_to_column`: no text below 11 px on screen).
+        The frame (drawn with :func:`stsbook.figures.tether_figs.draw_envelope`); the explorer
+        fits it to the book's column (:func:`stsbook.explorers.base.render_frames`).
     """
     from matplotlib.figure import Figure
 
-    from stsbook.figures.style import fit_to_column
     from stsbook.figures.tether_figs import draw_envelope
 
     fig = Figure(figsize=(6.0, 3.3), layout="constrained")
@@ -41,7 +40,7 @@ def render_driven_frame(rec, data):
     # beside the axes, where it hides no envelope (the chain's lies along the top at small A0/lc);
     # the phone layout moves it below the panel
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
-    return fit_to_column(fig)
+    return fig
 
 
 def driven_explorer(data=None, dpi=72):
