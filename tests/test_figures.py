@@ -119,7 +119,7 @@ def test_ince_strutt_marks_the_path_points():
     assert np.allclose(got, want, rtol=1e-12)
 
 
-def test_to_png_lives_in_web_and_roll_figs_keeps_an_alias():
-    # the explorers still import roll_figs.to_png; the alias goes once they import it from web
-    assert roll_figs.to_png is web.to_png
+def test_to_png_lives_in_web_only():
+    # an encoding helper, not a figure: one home (the explorers import it from web)
+    assert not hasattr(roll_figs, "to_png")
     assert web.to_png.__module__ == "stsbook.figures.web"

@@ -255,7 +255,7 @@ import re  # noqa: E402
 import time  # noqa: E402
 
 import stsbook.explorers  # noqa: E402
-import stsbook.figures.roll_figs as _roll_figs  # noqa: E402
+import stsbook.figures.web as _web  # noqa: E402
 
 #: Public names of the explorer modules that are not explorers: the shared base, the numbers
 #: functions the explorers display (checked through the explorers), models and drawing helpers.
@@ -646,7 +646,7 @@ def _baseline_redraw():
 
     fig = Figure(figsize=(6.4, 3.8), layout="constrained")
     fig.add_subplot().plot([0, 1], [0, 1])
-    return min(_timed(lambda: _roll_figs.to_png(fig, dpi=72)) for _ in range(3))
+    return min(_timed(lambda: _web.to_png(fig, dpi=72)) for _ in range(3))
 
 
 def test_every_explorer_has_a_case():

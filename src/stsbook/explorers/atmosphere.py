@@ -118,7 +118,7 @@ class Fig4Live:
     """
 
     def __init__(self, amplitude_ratio=0.2, *, orbits=12, dpi=72):
-        from stsbook.figures.roll_figs import to_png
+        from stsbook.figures.web import to_png
 
         w = widgets()
 

@@ -147,7 +147,7 @@ class ConsistentExplorer:
     def update(self):
         """Recompute the numbers and the pumping curve for the current sliders, and redraw."""
         from stsbook.figures.consistent_figs import fig_consistent_pumping_frame
-        from stsbook.figures.roll_figs import to_png
+        from stsbook.figures.web import to_png
 
         om, mu = float(self.omega.value), float(self.mass_ratio.value)
         self._numbers = explorer_numbers(om, mu, float(self.amplitude_ratio.value), law=str(self.law.value))

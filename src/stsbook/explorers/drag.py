@@ -176,7 +176,7 @@ class DragLive:
 
     def __init__(self, dpi=64):
         from stsbook.explorers.base import observe, slider_options, widgets
-        from stsbook.figures.roll_figs import to_png
+        from stsbook.figures.web import to_png
 
         w = widgets()
 

@@ -104,7 +104,7 @@ class InplaneExplorer:
     """
 
     def __init__(self, omega=5.3, mass_ratio=0.01, amplitude_ratio=0.1, *, law="ref4", n=160, dpi=72):
-        from stsbook.figures.roll_figs import to_png
+        from stsbook.figures.web import to_png
 
         w = widgets()
 

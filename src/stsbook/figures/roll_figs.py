@@ -15,12 +15,9 @@ import numpy as np
 
 from stsbook.figures import figure
 from stsbook.figures.style import new_figure
-# to_png moved to stsbook.figures.web; this alias keeps the explorers' imports working until they
-# import it from there
-from stsbook.figures.web import to_png
 from stsbook.roll.simulation import simulate
 
-__all__ = ["fig3_roll_divergence", "draw_roll_history", "to_png"]
+__all__ = ["fig3_roll_divergence", "draw_roll_history"]
 
 
 # --------------------------------------------------------------------------- Fig. 3
