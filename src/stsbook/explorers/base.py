@@ -237,11 +237,13 @@ def render_frames(render, values, *, dpi=72, phone="rows", phone_columns=1):
         The phone PNGs, one per value (empty when ``phone`` is None).
     """
     from stsbook.figures import web
-    from stsbook.figures.style import fit_to_column
+    from stsbook.figures.style import fit_to_column, fitted_to
 
     frames, phone_frames = [], []
     for v in values:
-        fig = fit_to_column(render(v))  # a frame fills the column: its text must read there
+        fig = render(v)
+        if fitted_to(fig) != COLUMN_PX:  # a frame fills the column: its text must read there
+            fit_to_column(fig)  # (a registered figure comes fitted: one layout pass less)
         frames.append(web.png(fig, dpi=max(dpi, 2 * COLUMN_PX / fig.get_figwidth()), tight=False))
         if phone is not None:  # the same figure, restyled: the data are drawn once
             phone_frames.append(_phone_png(fig, phone, phone_columns))

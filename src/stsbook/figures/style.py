@@ -123,7 +123,25 @@ def fit_to_column(fig, column_px=COLUMN_PX):
             if any(t.get_fontsize() < min_points for t in labels):
                 ax.tick_params(axis=which, labelsize=min_points)
     _wrap_long_labels(fig)
+    fig._stsbook_fitted_to = column_px  # what fitted_to reads
     return fig
+
+
+def fitted_to(fig):
+    """The column width (CSS px) that :func:`fit_to_column` last fitted ``fig`` to, or None.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        Any figure.
+
+    Returns
+    -------
+    float or None
+        ``column_px`` of the last :func:`fit_to_column` call on ``fig``; None if never fitted
+        (a figure changed after fitting keeps the mark: fit it again yourself).
+    """
+    return getattr(fig, "_stsbook_fitted_to", None)
 
 
 def _fill(text, fraction):
@@ -408,6 +426,9 @@ def _fit_rows(fig, heights, holders):
 def _drop_crowded_minor_labels(fig):
     """Hide the minor tick labels of a log axis (matplotlib labels 2, 3, 5 x 10^n when the axis
     spans few decades) whose tick labels overlap in the narrow phone panel."""
+    if not any(axis.get_scale() == "log" and axis.get_visible() for ax in fig.axes
+               if ax.axison and ax.get_visible() for axis in (ax.xaxis, ax.yaxis)):
+        return  # nothing to look at: spare the layout pass
     fig.draw_without_rendering()
     for ax in fig.axes:
         if not ax.axison or not ax.get_visible():
