@@ -240,7 +240,7 @@ def test_live_sliders_recompute_the_floquet_numbers(voila, browser):
     ctx = browser.new_context(viewport={"width": 1280, "height": 1000}, service_workers="block")
     page = log.attach(ctx.new_page())
     try:
-        page.goto(voila.url, wait_until="load", timeout=120000)
+        page.goto(voila.url, wait_until="load", timeout=480000)  # voila runs the whole chapter (its frame explorers too) before "load"
         page.wait_for_selector(".stsbook-roll-explorer td[data-key=trace]", timeout=240000)
         root = page.locator(".stsbook-roll-explorer")
         root.scroll_into_view_if_needed()
