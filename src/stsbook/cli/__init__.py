@@ -13,8 +13,8 @@ Each subcommand lives in its own module of this package and exposes
 
 Modules:
 
-- ``arguments``: Argument types and checks shared by the CLI subcommands: numbers, ranges, output
-  paths, options
+- ``arguments``: Argument types and checks shared by the CLI subcommands: numbers, ranges, physics
+  and model options
 - ``atmosphere_options``: Atmosphere and drag options shared by ``stsbook simulate --atmosphere``
   and ``stsbook roll --drag``
 - ``chart``: ``stsbook chart``: stability chart over Omega and ms/mt (or A0/lc)
@@ -23,6 +23,7 @@ Modules:
   one point
 - ``modes``: ``stsbook modes``: natural frequencies of the tether's transverse modes at one ms/mt
 - ``output``: Output helpers shared by the CLI subcommands: notes, progress bars, JSON, verdict lines
+- ``paths``: Output paths of the CLI subcommands: files and directories checked before any computing
 - ``roll``: ``stsbook roll``: Floquet analysis of the roll equation at one point
 - ``simulate``: ``stsbook simulate``: the linear roll history, optionally with the rotating-
   atmosphere forcing (Fig. 4)
@@ -73,7 +74,7 @@ class _Parser(argparse.ArgumentParser):
 def build_parser():
     """The ``stsbook`` argument parser with every subcommand of :mod:`stsbook.cli` registered.
 
-    Each module of the package (the shared ``arguments`` and ``output`` and private modules
+    Each module of the package (the shared ``arguments``, ``output`` and ``paths`` and private modules
     excepted) that defines
     ``register(subparsers)`` adds one subcommand; errors print one line and exit with code 2.
 
@@ -90,7 +91,7 @@ def build_parser():
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
-        if info.name in ("arguments", "output") or info.name.startswith("_"):
+        if info.name in ("arguments", "output", "paths") or info.name.startswith("_"):
             continue
         module = importlib.import_module(f"{__name__}.{info.name}")
         if hasattr(module, "register"):

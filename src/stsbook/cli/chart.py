@@ -6,9 +6,9 @@ import sys
 import numpy as np
 
 from stsbook import validation as _v
-from stsbook.cli.arguments import (UsageError, add_model_args, add_variant, model_options, output_file,
-                                   parse_range)
+from stsbook.cli.arguments import UsageError, add_model_args, add_variant, model_options, parse_range
 from stsbook.cli.output import emit_json, note
+from stsbook.cli.paths import output_file
 from stsbook.files import atomic_path
 from stsbook.validation import MAX_CHART_POINTS
 

@@ -9,8 +9,9 @@ from __future__ import annotations
 
 import sys
 
-from stsbook.cli.arguments import UsageError, output_dir
+from stsbook.cli.arguments import UsageError
 from stsbook.cli.output import emit_json, note, progress_bar
+from stsbook.cli.paths import output_dir
 
 FORMATS = ("png", "svg")
 

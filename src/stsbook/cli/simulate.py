@@ -8,9 +8,10 @@ import numpy as np
 
 from stsbook import validation as _v
 from stsbook.cli.atmosphere_options import add_atmosphere_args, drag_model_from_args, given_atmosphere_options
-from stsbook.cli.arguments import (UsageError, add_physics_args, add_variant, finite_float, output_file,
+from stsbook.cli.arguments import (UsageError, add_physics_args, add_variant, finite_float,
                                    resolve_physical)
 from stsbook.cli.output import emit_json, note, progress_bar
+from stsbook.cli.paths import output_file
 from stsbook.files import atomic_path
 
 #: Longest run accepted, in orbits.

@@ -7,8 +7,9 @@ import pathlib
 import numpy as np
 
 from stsbook import validation as _v
-from stsbook.cli.arguments import MASS_HELP, UsageError, finite_float, number, output_file
+from stsbook.cli.arguments import MASS_HELP, UsageError, finite_float, number
 from stsbook.cli.output import emit_json, progress_bar
+from stsbook.cli.paths import output_file
 from stsbook.files import atomic_path
 from stsbook.tether.chain import MAX_BEADS
 from stsbook.tether.chain_initial import SHAPES
