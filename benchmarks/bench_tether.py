@@ -24,6 +24,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from stsbook.tether import chain as ch
+from stsbook.tether.chain_elastic import spring_rhs
 from stsbook.tether.chain_initial import displacement, place_chain
 from stsbook.tether.chain_integration import run_chain
 
@@ -52,7 +53,7 @@ def main():
                       atol=args.rtol * 1e-2)
     ea = args.stiffness * c.equilibrium_tension()[0]
     t0 = time.perf_counter()
-    base = solve_ivp(ch.spring_rhs(c, ea), (0, span), y0, method="DOP853", rtol=args.rtol,
+    base = solve_ivp(spring_rhs(c, ea), (0, span), y0, method="DOP853", rtol=args.rtol,
                      atol=args.rtol * 1e-2)
     t_base = (time.perf_counter() - t0) * args.orbits / args.span
     err_ours = np.max(np.abs(short.y[:3 * n, -1] - ref.y[:3 * n, -1]))

@@ -17,10 +17,11 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from stsbook.tether import chain as ch
+from stsbook.tether.chain_elastic import spring_rhs
 from stsbook.tether.chain_modes import chain_matrices, chain_modes, convergence_order
 from stsbook.tether.chain_initial import displacement, forced_response, mean_square_scale, place_chain
 from stsbook.tether.chain_integration import run_chain
-from stsbook.tether.chain_observables import fit_growth
+from stsbook.tether.chain_observables import angular_momentum, fit_growth, jacobi_integral
 from stsbook.tether.mode_frequencies import heavy_frequencies, massless_frequencies, natural_frequencies
 
 BEADS = (10, 20, 40, 80)
@@ -131,8 +132,8 @@ def test_angular_momentum_and_jacobi_of_the_equilibrium():
     r, _ = place_chain(c, np.zeros(7))
     v = np.zeros_like(r)
     inertia = float(np.sum(c.masses * c.s ** 2))
-    np.testing.assert_allclose(ch.angular_momentum(c, r, v), [0.0, 0.0, inertia], atol=1e-15)
-    assert ch.jacobi_integral(c, r, v) == pytest.approx(-1.5 * inertia, rel=1e-14)
+    np.testing.assert_allclose(angular_momentum(c, r, v), [0.0, 0.0, inertia], atol=1e-15)
+    assert jacobi_integral(c, r, v) == pytest.approx(-1.5 * inertia, rel=1e-14)
 
 
 # ----------------------------------------------------------------------------- an independent formulation
@@ -146,7 +147,7 @@ def test_spring_chain_converges_to_the_inextensible_chain_as_ea_grows():
     diffs = []
     for k in (1e2, 1e3):
         ea = k * c.equilibrium_tension()[0]
-        _, rs, _ = _integrate(c, y0, T / (2 * np.pi), rhs=ch.spring_rhs(c, ea), n=2, rtol=1e-11)
+        _, rs, _ = _integrate(c, y0, T / (2 * np.pi), rhs=spring_rhs(c, ea), n=2, rtol=1e-11)
         diffs.append(np.max(np.abs(rs[-1] - r[-1])))
     ratio = diffs[0] / diffs[1]
     assert 7.0 < ratio < 14.0                  # the difference falls like 1/EA

@@ -8,8 +8,10 @@ Also:
 - ``chain_modes``: Linear normal modes of the lumped-mass chain (:mod:`stsbook.tether.chain`)
 - ``chain_initial``: Initial conditions of the free chain (:mod:`stsbook.tether.chain`): shapes,
   amplitudes, placement
+- ``chain_elastic``: The free chain with elastic links, for comparison with the inextensible chain
 - ``chain_integration``: Integration of the free chain: reel laws and ``run_chain``
-- ``chain_observables``: Observables of a free-chain run: angles, the run record, roll growth
+- ``chain_observables``: Observables of a free-chain run: angles, conserved quantities (Jacobi
+  integral, angular momentum), the run record, roll growth
 - ``chain_theory``: What the theories predict for a chain run: Eq. 19, the prescribed-wave model,
   first order in F
 - ``mode_chart``: The roll chart of Fig. 2 with the tether's natural-frequency curves on top

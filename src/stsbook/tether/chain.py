@@ -44,7 +44,7 @@ the cost is :math:`O(N)` and the system is **not stiff** -- its fastest motion i
 transverse chain mode, :math:`O(N)\,\omega_c` -- so an explicit integrator (DOP853) is efficient.
 An elastic chain with a realistic :math:`EA` instead carries axial waves
 :math:`\sqrt{EA/T}` times faster, which is what makes a naive explicit run slow
-(see :func:`spring_rhs` and ``benchmarks/bench_tether.py``).
+(see :func:`stsbook.tether.chain_elastic.spring_rhs` and ``benchmarks/bench_tether.py``).
 
 *Slack.* An inextensible link can push; a tether cannot. Negative link tension is recorded
 (:attr:`stsbook.tether.chain_observables.ChainRun.min_tension`) and marks the end of the model's validity,
@@ -75,8 +75,8 @@ from scipy.linalg.lapack import dgtsv
 
 from stsbook import validation as _v
 
-__all__ = ["Chain", "Drive", "make_chain", "hill_acceleration", "constraint_rhs", "spring_rhs",
-           "tensions", "jacobi_integral", "angular_momentum", "MAX_BEADS", "BAUMGARTE"]
+__all__ = ["Chain", "Drive", "make_chain", "hill_acceleration", "constraint_rhs", "tensions", "MAX_BEADS",
+           "BAUMGARTE"]
 
 #: Largest number of beads accepted.
 MAX_BEADS = 400
@@ -396,106 +396,3 @@ def tensions(chain, tau, y, drive=None, top_tension=None):
     ell = np.full(chain.beads, chain.link)
     ell[0] = y[6 * chain.beads]
     return lam * ell
-
-
-def spring_rhs(chain, stiffness, damping=0.0):
-    r"""Right-hand side of the same chain with elastic links (tension only), for comparison.
-
-    Link :math:`k` pulls with :math:`T_k = EA\,\max(0, (|\mathbf d_k| - \ell_k)/\ell_k)
-    + c\,\dot{|\mathbf d_k|}/\ell_k` (the damping acting only while taut), ``stiffness`` being
-    :math:`EA/(m_t l_c\omega_c^2)`. The unstretched lengths are shortened so that the
-    equilibrium tension stretches them to exactly :math:`1/N` (constant length, fixed
-    attachment). Same state layout as :func:`constraint_rhs` (the last two entries stay constant).
-
-    Parameters
-    ----------
-    chain : Chain
-    stiffness : float
-        :math:`EA/(m_t l_c\omega_c^2) > 0`.
-    damping : float
-        :math:`c \ge 0`, internal damping in units of :math:`m_t l_c\omega_c` (tension per unit strain rate).
-
-    Returns
-    -------
-    callable
-        ``rhs(tau, y) -> dy/dtau``.
-
-    Raises
-    ------
-    ValueError
-        For a non-positive stiffness or a negative damping.
-    """
-    ea = _v.check_positive(stiffness, "stiffness", "EA / (mt lc wc^2)")
-    c = _v.check_nonnegative(damping, "damping", "internal damping")
-    n = chain.beads
-    rest = chain.link / (1.0 + chain.equilibrium_tension() / ea)
-    inv_m = 1.0 / chain.masses
-
-    def rhs(tau, y):
-        r = y[:3 * n].reshape(n, 3)
-        v = y[3 * n:6 * n].reshape(n, 3)
-        d, dv = _links(r, v, _ZERO3, _ZERO3)
-        length = np.sqrt(np.einsum("ij,ij->i", d, d))
-        rate = np.einsum("ij,ij->i", d, dv) / length
-        strain = length / rest - 1.0
-        taut = strain > 0.0
-        t = np.where(taut, ea * strain + c * rate / rest, 0.0)
-        f = (t / length)[:, None] * d
-        acc = hill_acceleration(r, v)
-        acc -= f * inv_m[:, None]
-        acc[:-1] += f[1:] * inv_m[:-1, None]
-        out = np.zeros_like(y)
-        out[:3 * n] = y[3 * n:6 * n]
-        out[3 * n:6 * n] = acc.ravel()
-        return out
-
-    return rhs
-
-
-def jacobi_integral(chain, r, v):
-    r"""Jacobi integral of the rotating frame, :math:`\sum m_i[\tfrac12|\mathbf v_i|^2
-    - \tfrac32 x_i^2 + \tfrac12 z_i^2]` (units :math:`m_t l_c^2\omega_c^2`).
-
-    Conserved for a fixed attachment, constant length and no control (Coriolis forces and the
-    workless link forces do no work).
-
-    Parameters
-    ----------
-    chain : Chain
-    r, v : ndarray (..., N, 3)
-        Bead positions and velocities in Hill's frame.
-
-    Returns
-    -------
-    ndarray (...)
-        The integral at each leading index.
-    """
-    m = chain.masses
-    ke = 0.5 * np.einsum("...ij,...ij->...i", v, v)
-    pot = -1.5 * r[..., 0] ** 2 + 0.5 * r[..., 2] ** 2
-    return np.sum(m * (ke + pot), axis=-1)
-
-
-def angular_momentum(chain, r, v):
-    r"""Angular momentum of the beads about the attachment, with inertial velocities.
-
-    .. math::  \mathbf H = \sum_i m_i\,\mathbf r_i\times(\mathbf v_i + \hat z\times\mathbf r_i)
-
-    (velocities seen from a non-rotating frame moving with the origin). A diagnostic: the
-    gravity-gradient torque changes it.
-
-    Parameters
-    ----------
-    chain : Chain
-    r, v : ndarray (..., N, 3)
-        Bead positions and velocities in Hill's frame.
-
-    Returns
-    -------
-    ndarray (..., 3)
-        Components along Hill's axes, units :math:`m_t l_c^2\omega_c`.
-    """
-    inertial = v.copy()
-    inertial[..., 0] -= r[..., 1]
-    inertial[..., 1] += r[..., 0]
-    return np.einsum("i,...ij->...j", chain.masses, np.cross(r, inertial))

@@ -1,4 +1,5 @@
-r"""Observables of a free-chain run (:mod:`stsbook.tether.chain`): angles, the run record, roll growth.
+r"""Observables of a free-chain run (:mod:`stsbook.tether.chain`): angles, conserved quantities, the run
+record, roll growth.
 
 Observables
 -----------
@@ -10,7 +11,7 @@ Observables
   the rigid modes (at small angles :math:`\theta_G = F/I` with :math:`F = \sum m_i s_i w_i`);
 * length :math:`\epsilon = l - 1` (the reel length), tension at the attachment, least link tension;
 * modal amplitudes on the chain's own normal modes (:mod:`stsbook.tether.chain_modes`);
-* Jacobi integral and inertial angular momentum (:mod:`stsbook.tether.chain`).
+* Jacobi integral and inertial angular momentum (:func:`jacobi_integral`, :func:`angular_momentum`).
 
 Roll growth
 -----------
@@ -31,7 +32,7 @@ from stsbook.tether.chain_modes import ChainModes
 
 from stsbook.tether.chain_initial import Validity
 
-__all__ = ["ChainRun", "fit_growth", "direction_angles"]
+__all__ = ["ChainRun", "fit_growth", "direction_angles", "jacobi_integral", "angular_momentum"]
 
 
 def direction_angles(u, du=None):
@@ -63,6 +64,55 @@ def direction_angles(u, du=None):
     phi_rate = de[..., 2] / np.cos(phi)
     theta_rate = (-de[..., 1] * e[..., 0] + e[..., 1] * de[..., 0]) / (e[..., 0] ** 2 + e[..., 1] ** 2)
     return phi, theta, phi_rate, theta_rate
+
+
+def jacobi_integral(chain, r, v):
+    r"""Jacobi integral of the rotating frame, :math:`\sum m_i[\tfrac12|\mathbf v_i|^2
+    - \tfrac32 x_i^2 + \tfrac12 z_i^2]` (units :math:`m_t l_c^2\omega_c^2`).
+
+    Conserved for a fixed attachment, constant length and no control (Coriolis forces and the
+    workless link forces do no work).
+
+    Parameters
+    ----------
+    chain : Chain
+    r, v : ndarray (..., N, 3)
+        Bead positions and velocities in Hill's frame.
+
+    Returns
+    -------
+    ndarray (...)
+        The integral at each leading index.
+    """
+    m = chain.masses
+    ke = 0.5 * np.einsum("...ij,...ij->...i", v, v)
+    pot = -1.5 * r[..., 0] ** 2 + 0.5 * r[..., 2] ** 2
+    return np.sum(m * (ke + pot), axis=-1)
+
+
+def angular_momentum(chain, r, v):
+    r"""Angular momentum of the beads about the attachment, with inertial velocities.
+
+    .. math::  \mathbf H = \sum_i m_i\,\mathbf r_i\times(\mathbf v_i + \hat z\times\mathbf r_i)
+
+    (velocities seen from a non-rotating frame moving with the origin). A diagnostic: the
+    gravity-gradient torque changes it.
+
+    Parameters
+    ----------
+    chain : Chain
+    r, v : ndarray (..., N, 3)
+        Bead positions and velocities in Hill's frame.
+
+    Returns
+    -------
+    ndarray (..., 3)
+        Components along Hill's axes, units :math:`m_t l_c^2\omega_c`.
+    """
+    inertial = v.copy()
+    inertial[..., 0] -= r[..., 1]
+    inertial[..., 1] += r[..., 0]
+    return np.einsum("i,...ij->...j", chain.masses, np.cross(r, inertial))
 
 
 
@@ -266,8 +316,8 @@ def _observe(chain, tau, Y, drive, command, modes_in, modes_out, a, roll0, shape
         r0 = np.zeros(3) if drive is None else drive.state(tau[i])[0]
         d = np.diff(np.vstack((r0, r[i])), axis=0)
         err = max(err, float(np.max(np.abs(np.linalg.norm(d, axis=1) - ell))))
-    jac = _ch.jacobi_integral(chain, r, v)
-    h = _ch.angular_momentum(chain, r, v)[:, 2]
+    jac = jacobi_integral(chain, r, v)
+    h = angular_momentum(chain, r, v)[:, 2]
     modal_in = modes_in.project(-r[:, :, 1])
     modal_out = modes_out.project(r[:, :, 2])
     eps = Y[:, 6 * n] - chain.link
