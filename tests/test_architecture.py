@@ -278,6 +278,38 @@ def test_layers():
     assert not bad, "\n".join(bad)
 
 
+def _is_base(module, files):
+    """A plain module of ``stsbook`` itself (``validation``, ``results``, ``files``, ...): the base layer."""
+    return module.count(".") == 1 and files[module].name not in ("__init__.py", "__main__.py")
+
+
+def _base_violations(files, graph):
+    """Imports of a base module from anything but another base module (a subpackage, the package)."""
+    return [f"{m} (base) imports {t}" for m, targets in sorted(graph.items()) if _is_base(m, files)
+            for t in sorted(targets) if t in files and not _is_base(t, files)]
+
+
+def test_base_modules_import_no_subpackage():
+    """``stsbook.validation``, ``results``, ``files``, ``physical`` and ``floquet`` sit under every
+    subpackage: they import only one another (the variant check lives in ``roll/variants.py``)."""
+    files, graph = _graph()
+    base = sorted(m for m in files if _is_base(m, files))
+    assert {"stsbook.validation", "stsbook.results", "stsbook.files"} <= set(base), base
+    bad = _base_violations(files, graph)
+    assert not bad, "\n".join(bad)
+
+
+def test_the_base_checker_finds_an_upward_import():
+    files = {"stsbook": SRC / "__init__.py", "stsbook.validation": SRC / "validation.py",
+             "stsbook.results": SRC / "results.py", "stsbook.roll": SRC / "roll" / "__init__.py",
+             "stsbook.roll.variants": SRC / "roll" / "variants.py"}
+    graph = {"stsbook.validation": {"stsbook.roll.variants": {"VARIANTS"}, "stsbook.results": set()},
+             "stsbook.results": {"stsbook": {"__version__"}},
+             "stsbook.roll.variants": {"stsbook.validation": set()}}
+    assert _base_violations(files, graph) == ["stsbook.results (base) imports stsbook",
+                                              "stsbook.validation (base) imports stsbook.roll.variants"]
+
+
 def _third_party_imports(path):
     """Top-level names of every module ``path`` imports, anywhere in its file (inside functions too)."""
     out = set()

@@ -22,8 +22,6 @@ import math
 
 import numpy as np
 
-from stsbook.roll.variants import VARIANTS
-
 #: Largest number of grid points a chart may have (a 6000 x 6000 grid).
 #: Each point needs about ten float64 work arrays, so this caps memory near 3 GB.
 MAX_CHART_POINTS = 36_000_000
@@ -317,30 +315,6 @@ def check_order(n, name="order", lo=1, hi=ORDER_MAX):
     if not (math.isfinite(value) and value == int(value) and lo <= value <= hi):
         raise ValueError(f"{name} must be an integer from {lo} to {hi} (got {n!r})")
     return int(n)
-
-
-def check_variant(variant):
-    """Check the name of the roll-equation variant (:mod:`stsbook.roll.variants`).
-
-    Parameters
-    ----------
-    variant : str
-        One of :data:`stsbook.roll.variants.VARIANTS`: ``"consistent"`` (Eqs. 19-21,
-        :math:`q = 2B_0/\\Omega`) or the printed Eq. 23, which drops the factor :math:`\\Omega`.
-
-    Returns
-    -------
-    str
-        ``variant`` unchanged.
-
-    Raises
-    ------
-    ValueError
-        For anything not in ``VARIANTS``.
-    """
-    if not isinstance(variant, str) or variant not in VARIANTS:
-        raise ValueError(f"variant must be one of {', '.join(VARIANTS)} (got {variant!r})")
-    return variant
 
 
 def check_grid_size(n_points, name="grid"):

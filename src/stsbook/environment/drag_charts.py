@@ -27,7 +27,7 @@ from stsbook.environment.linear_drag import linearised_drag
 from stsbook.results import Result
 from stsbook.roll.chart import trace_grid
 from stsbook.roll.equation import b0
-from stsbook.roll.variants import mathieu_q
+from stsbook.roll.variants import check_variant, mathieu_q
 
 __all__ = ["DragChart", "NetGrowthChart", "drag_stability_chart", "net_growth_chart"]
 
@@ -122,7 +122,7 @@ def drag_stability_chart(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG
     om = np.atleast_1d(np.asarray(_v.check_omega(omega), dtype=float))
     mus = np.atleast_1d(np.asarray(_v.check_mass_ratio(mass_ratio), dtype=float))
     amp = float(_v.check_amplitude(amplitude_ratio))
-    _v.check_variant(variant)
+    check_variant(variant)
     _, rows = _drag_rows(mus, model, samples, nodes)
     free, drag = _growth_rows(om, b0(mus, amp), rows, variant)
     return DragChart(omega=om, mass_ratio=mus, amplitude_ratio=amp, variant=variant, growth=drag,
@@ -202,7 +202,7 @@ def net_growth_chart(mass_ratio, amplitude_ratio, *, omega=4.0, model=PAPER_DRAG
 
     mus = np.atleast_1d(np.asarray(_v.check_mass_ratio(mass_ratio), dtype=float))
     amps = np.atleast_1d(np.asarray(_v.check_amplitude(amplitude_ratio), dtype=float))
-    _v.check_variant(variant)
+    check_variant(variant)
     om = None if omega is None else float(_v.check_omega(omega))
     lins, rows = _drag_rows(mus, model, samples, nodes)
     free = np.empty((amps.size, mus.size))

@@ -46,7 +46,7 @@ from stsbook.environment.linear_drag import linearised_drag
 from stsbook.floquet import floquet, growth_from_trace
 from stsbook.roll.equation import b0, coefficient, mathieu_parameters
 from stsbook.roll.floquet import floquet_roll, half_period_factors
-from stsbook.roll.variants import q_power
+from stsbook.roll.variants import check_variant, q_power
 
 __all__ = [
     "METHODS",
@@ -322,7 +322,7 @@ def peak_growth_with_drag(order, mass_ratio, amplitude_ratio, *, linear, variant
     """
     from stsbook.roll.tongues import peak_growth
 
-    _v.check_variant(variant)
+    check_variant(variant)
     _check_linear_at(linear, float(_v.check_mass_ratio(mass_ratio)))
     k, c = linear.roll_stiffness(), linear.roll_damping
     kappa = (k - 0.25 * c * c) / 4.0

@@ -28,6 +28,7 @@ from stsbook.roll.equation import mathieu_parameters
 from stsbook.roll.tongues import tongue
 from stsbook.physical import PAPER_ALTITUDE_M, orbits_to_days
 from stsbook.roll.mathieu import tongue_width_asymptotic
+from stsbook.roll.variants import check_variant
 
 __all__ = ["fig_ince_strutt", "fig2_stability_chart", "fig_tongue_widths", "fig_efolding_vs_mass",
            "draw_chart", "draw_ince_strutt", "draw_no_response", "draw_paper_chart",
@@ -110,7 +111,7 @@ def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="c
     ValueError
         For an unknown ``variant``.
     """
-    _v.check_variant(variant)
+    check_variant(variant)
     # numerics: the tongue edges of each panel, then each case's path and its marked points
     panels = [(ince_strutt_curves(q_max, orders=orders, points=121), (-1.0, a_max))]
     if zoom:

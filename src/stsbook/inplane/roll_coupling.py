@@ -31,6 +31,7 @@ from stsbook.inplane.pitch_length import _point_setup, system
 from stsbook import floquet as _fl
 from stsbook.results import Result
 from stsbook.roll import equation as _roll
+from stsbook.roll.variants import check_variant
 
 __all__ = ["InPlaneResponse", "inplane_forced_response", "coupled_roll_floquet",
            "nonlinear_roll_floquet", "matrix_with_roll"]
@@ -262,7 +263,7 @@ def matrix_with_roll(tau, omega, mass_ratio, amplitude_ratio, *, law="ref4", var
 
     tau = _v.check_finite(tau, "tau", "orbital angle, rad")
     omega, cf, law = _point_setup(omega, mass_ratio, amplitude_ratio, law)
-    _v.check_variant(variant)
+    check_variant(variant)
     out = np.zeros((6, 6))
     out[:4, :4] = system(tau, omega, cf=cf, gains=law.gains)[0][0]
     out[4, 5] = 1.0

@@ -29,7 +29,7 @@ from stsbook.roll.equation import _b0
 from stsbook.roll.mathieu import discriminant, hill_size
 from stsbook.results import Result
 from stsbook.roll.tongues import tongue, tongue_curves
-from stsbook.roll.variants import mathieu_q
+from stsbook.roll.variants import check_variant, mathieu_q
 
 __all__ = ["EFoldingGrid", "Chart", "PaperChart", "paper_chart", "stability_chart", "trace_grid",
            "MAX_CHART_SIDE"]
@@ -193,7 +193,7 @@ def stability_chart(omega, mass_ratio=None, amplitude_ratio=None, *, variant="co
     """
     t0 = time.perf_counter()
     om = np.atleast_1d(_v.check_omega(omega))
-    _v.check_variant(variant)
+    check_variant(variant)
     if mass_ratio is None or amplitude_ratio is None:
         raise ValueError("give both mass_ratio and amplitude_ratio (one array, one scalar)")
     mu = _v.check_mass_ratio(mass_ratio)
@@ -315,7 +315,7 @@ def paper_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 4.6
         ``variant``.
     """
     amp = _v.check_amplitude(amplitude_ratio)
-    _v.check_variant(variant)
+    check_variant(variant)
     omega_range = _range(omega_range, "omega_range", _v.check_omega)
     mass_ratio_range = _range(mass_ratio_range, "mass_ratio_range", _v.check_mass_ratio)
     n = _v.check_order(n, "n", 2, MAX_CHART_SIDE)

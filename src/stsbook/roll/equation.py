@@ -32,7 +32,7 @@ from __future__ import annotations
 import numpy as np
 
 from stsbook import validation as _v
-from stsbook.roll.variants import mathieu_q, pump_amplitude
+from stsbook.roll.variants import check_variant, mathieu_q, pump_amplitude
 
 __all__ = ["b0", "mathieu_parameters", "coefficient"]
 
@@ -87,7 +87,7 @@ def mathieu_parameters(omega, mass_ratio, amplitude_ratio, *, variant="consisten
         Broadcast to a common shape.
     """
     om = np.asarray(_v.check_omega(omega))
-    _v.check_variant(variant)
+    check_variant(variant)
     return _mathieu_parameters(om, b0(mass_ratio, amplitude_ratio), variant)
 
 

@@ -20,6 +20,7 @@ from scipy.integrate import solve_ivp
 from stsbook import validation as _v
 from stsbook.floquet import FloquetResult, growth_from_trace
 from stsbook.roll.equation import _b0, _mathieu_parameters
+from stsbook.roll.variants import check_variant
 
 __all__ = ["RollFloquet", "floquet_roll", "mathieu_floquet", "half_period_factors", "half_back"]
 
@@ -244,7 +245,7 @@ def floquet_roll(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
     omega = _v.check_omega(_v.check_scalar(omega, "omega"))
     mu = _v.check_mass_ratio(_v.check_scalar(mass_ratio, "mass_ratio"))
     amp = _v.check_amplitude(_v.check_scalar(amplitude_ratio, "amplitude_ratio"))
-    _v.check_variant(variant)
+    check_variant(variant)
     return _floquet_roll(omega, mu, amp, variant)
 
 

@@ -30,6 +30,7 @@ import numpy as np
 from stsbook import validation as _v
 from stsbook.floquet import growth_from_trace
 from stsbook.roll.equation import b0
+from stsbook.roll.variants import check_variant
 
 __all__ = ["rk4_monodromy", "apparent_e_folding_orbits", "HistoricalTrace", "historical_trace"]
 
@@ -78,7 +79,7 @@ def rk4_monodromy(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32",
     amp = _v.check_amplitude(amplitude_ratio)
     if np.ndim(amp):
         raise ValueError("amplitude_ratio must be a scalar here")
-    _v.check_variant(variant)
+    check_variant(variant)
     n = int(_v.check_positive(steps, "steps", "RK4 steps per period"))
     if n != steps or n > 10_000_000:
         raise ValueError(f"steps (RK4 steps per period) must be an integer in [1, 10000000] (got {steps!r})")

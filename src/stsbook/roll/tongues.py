@@ -26,7 +26,7 @@ from stsbook.roll.equation import _b0
 from stsbook.roll.floquet import _floquet_roll
 from stsbook.roll.mathieu import characteristic_value, hill_size
 from stsbook.results import Result
-from stsbook.roll.variants import mathieu_q
+from stsbook.roll.variants import check_variant, mathieu_q
 
 __all__ = ["Tongue", "TonguePeak", "tongue", "tongues", "tongue_curves", "peak_growth"]
 
@@ -149,7 +149,7 @@ def tongue(order, mass_ratio, amplitude_ratio, *, variant="consistent"):
     n = _v.check_order(order)
     mu = _v.check_mass_ratio(_v.check_scalar(mass_ratio, "mass_ratio"))
     amp = _v.check_amplitude(_v.check_scalar(amplitude_ratio, "amplitude_ratio"))
-    _v.check_variant(variant)
+    check_variant(variant)
     return _tongue(n, float(_b0(mu, amp)), variant)
 
 
@@ -203,7 +203,7 @@ def tongue_curves(orders, mass_ratios, amplitude_ratio, *, variant="consistent")
     """
     mus = np.atleast_1d(_v.check_mass_ratio(mass_ratios))
     amp = _v.check_amplitude(_v.check_scalar(amplitude_ratio, "amplitude_ratio"))
-    _v.check_variant(variant)
+    check_variant(variant)
     B = [float(_b0(float(mu), amp)) for mu in mus]
     out = {}
     for n in orders:

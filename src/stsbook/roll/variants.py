@@ -9,15 +9,40 @@ Eqs. 19-21 give the periodic stiffness :math:`p(\tau) = 4 - B_0\,\Omega\sin\Omeg
 .. math::  q = \frac{2 B_0}{\Omega^{p}}, \qquad p = 1 \ (\text{consistent}), \quad
            p = 2 \ (\text{printed Eq. 23}).
 
-Every module that needs :math:`q` or the pump amplitude asks this one; it imports nothing
-from the rest of the package, so :mod:`stsbook.validation` can import it too.
+Every module that needs :math:`q` or the pump amplitude asks this one, and every public function
+that takes a ``variant`` checks it with :func:`check_variant`; it imports nothing from the rest of
+the package.
 """
 from __future__ import annotations
 
-__all__ = ["VARIANTS", "q_power", "mathieu_q", "pump_amplitude"]
+__all__ = ["VARIANTS", "check_variant", "q_power", "mathieu_q", "pump_amplitude"]
 
 #: The roll equations: Eqs. 19-21 (``"consistent"``), and Eq. 23 as printed.
 VARIANTS = ("consistent", "printed-eq23")
+
+
+def check_variant(variant):
+    """Check the name of the roll-equation variant (one of :data:`VARIANTS`).
+
+    Parameters
+    ----------
+    variant : str
+        One of :data:`VARIANTS`: ``"consistent"`` (Eqs. 19-21,
+        :math:`q = 2B_0/\\Omega`) or the printed Eq. 23, which drops the factor :math:`\\Omega`.
+
+    Returns
+    -------
+    str
+        ``variant`` unchanged.
+
+    Raises
+    ------
+    ValueError
+        For anything not in ``VARIANTS``.
+    """
+    if not isinstance(variant, str) or variant not in VARIANTS:
+        raise ValueError(f"variant must be one of {', '.join(VARIANTS)} (got {variant!r})")
+    return variant
 
 
 def q_power(variant):
@@ -27,7 +52,7 @@ def q_power(variant):
     ----------
     variant : {"consistent", "printed-eq23"}
         Which roll equation; validated by the public caller
-        (:func:`stsbook.validation.check_variant`).
+        (:func:`check_variant`).
 
     Returns
     -------

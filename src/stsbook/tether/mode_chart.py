@@ -17,6 +17,7 @@ from stsbook import validation as _v
 from stsbook.results import Result
 from stsbook.roll.chart import MAX_CHART_SIDE, Chart, stability_chart
 from stsbook.roll.tongues import tongue_curves
+from stsbook.roll.variants import check_variant
 from stsbook.tether.mode_frequencies import natural_frequencies
 from stsbook.tether.transverse_galerkin import MAX_COUNT
 
@@ -136,7 +137,7 @@ def modes_on_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 
         unknown ``variant``.
     """
     amp = _v.check_amplitude(amplitude_ratio)
-    _v.check_variant(variant)
+    check_variant(variant)
     omega_range = _pair(*_unpack(omega_range, 2, "omega_range"), "omega_range", _v.check_omega)
     mass_ratio_range = _pair(*_unpack(mass_ratio_range, 2, "mass_ratio_range"), "mass_ratio_range",
                              _v.check_mass_ratio)

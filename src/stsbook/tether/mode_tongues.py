@@ -20,7 +20,7 @@ from stsbook import validation as _v
 from stsbook.results import Result
 from stsbook.tether.mode_frequencies import natural_frequencies
 from stsbook.tether.transverse_galerkin import MAX_COUNT, MAX_MASS_RATIO, check_mass_ratio, check_plane
-from stsbook.roll.variants import mathieu_q
+from stsbook.roll.variants import check_variant, mathieu_q
 
 __all__ = ["ModeInTongue", "mode_vs_tongue", "nearest_tongue_order", "tongue_crossings",
            "critical_amplitude", "critical_mass_ratio", "InplaneAlongModes", "inplane_along_modes"]
@@ -145,7 +145,7 @@ def mode_vs_tongue(mass_ratio, amplitude_ratio, *, mode=2, plane="in_plane", var
     mu = float(check_mass_ratio(mass_ratio))
     amp = float(_v.check_amplitude(amplitude_ratio))
     mode = _v.check_order(mode, "mode", 1, MAX_COUNT)
-    _v.check_variant(variant)
+    check_variant(variant)
     om = natural_frequencies(mu, count=mode, plane=plane)[mode - 1]
     return _compare(mode, om, plane, mu, amp, variant, order)
 
@@ -179,7 +179,7 @@ def tongue_crossings(mass_ratio, amplitude_ratio, *, count=4, plane="in_plane",
     mu = float(check_mass_ratio(mass_ratio))
     amp = float(_v.check_amplitude(amplitude_ratio))
     count = _v.check_order(count, "count", 1, MAX_COUNT)
-    _v.check_variant(variant)
+    check_variant(variant)
     om = natural_frequencies(mu, count=count, plane=plane)
     first = 1 if include_rigid else 2
     hits = [_compare(k, om[k - 1], plane, mu, amp, variant) for k in range(first, count + 1)]
@@ -239,7 +239,7 @@ def critical_amplitude(mass_ratio, *, mode=2, plane="in_plane", variant="consist
     """
     mu = float(check_mass_ratio(mass_ratio))
     mode = _v.check_order(mode, "mode", 1, MAX_COUNT)
-    _v.check_variant(variant)
+    check_variant(variant)
     om = float(natural_frequencies(mu, count=mode, plane=plane)[mode - 1])
     n = nearest_tongue_order(om)
     f = _inside_function(om, n, _edge_kind(om, n))
@@ -283,7 +283,7 @@ def critical_mass_ratio(amplitude_ratio, *, mode=2, plane="in_plane", variant="c
     """
     amp = float(_v.check_amplitude(amplitude_ratio))
     mode = _v.check_order(mode, "mode", 1, MAX_COUNT)
-    _v.check_variant(variant)
+    check_variant(variant)
     check_plane(plane)
     om0 = float(natural_frequencies(0.0, count=mode, plane=plane)[mode - 1])
     n = nearest_tongue_order(om0)
