@@ -1,4 +1,4 @@
-"""Sweeps of the free-tether chapter (book/free_tether.ipynb): writes src/stsbook/data/tether_sweeps.json.
+"""Sweeps of the free-tether chapter (book/free_tether.md): writes src/stsbook/data/tether_sweeps.json.
 
 Runs the free lumped-mass tether (stsbook.tether.chain_integration.run_chain) and the theories it referees
 (stsbook.tether.chain_theory) over:

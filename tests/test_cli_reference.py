@@ -1,4 +1,4 @@
-"""book/cli_reference.ipynb against the real output: each example command of a section is run, and the
+"""book/cli_reference.md against the real output: each example command of a section is run, and the
 union of their JSON keys must be exactly the keys the section's table lists, each with its type."""
 import json
 import pathlib
@@ -7,15 +7,16 @@ import shlex
 import subprocess
 import sys
 
+import jupytext
 import pytest
 
-PAGE = pathlib.Path(__file__).resolve().parents[1] / "book" / "cli_reference.ipynb"
+PAGE = pathlib.Path(__file__).resolve().parents[1] / "book" / "cli_reference.md"
 
 
 def page_text():
     """The page's markdown cells, joined (the tables live there)."""
-    cells = json.loads(PAGE.read_text())["cells"]
-    return "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+    cells = jupytext.read(PAGE, fmt="md:myst").cells
+    return "\n".join(c.source for c in cells if c.cell_type == "markdown")
 
 
 def sections():

@@ -11,18 +11,22 @@ The one exception is a section title ("## Fig. 2: the stability chart"): titles 
 the table of contents and the page's navigation as plain text, where a cross-reference role does not
 belong, and a title naming the paper's figure names the paper's number, which the reproduction carries.
 
-The chapter generators (``scripts/make_*_chapter.py`` and ``scripts/chapter_cells.py``) are checked
-too, so regenerating a chapter cannot bring a typed number back.
+The chapters (MyST Markdown notebooks) are checked in their markdown cells, the plain pages whole.
 """
-import json
 import re
+import sys
 from pathlib import Path
 
+import jupytext
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 BOOK = ROOT / "book"
-GENERATORS = sorted((ROOT / "scripts").glob("make_*_chapter.py")) + [ROOT / "scripts" / "chapter_cells.py"]
+sys.path.insert(0, str(BOOK / "_ext"))
+import chapters  # noqa: E402
+
+CHAPTERS = sorted(p for p in BOOK.glob("*.md") if chapters.is_chapter(p))
+PAGES = sorted(p for p in BOOK.glob("*.md") if not chapters.is_chapter(p))
 
 TYPED_FIGURE = re.compile(r"\bFig(?:ure)?s?\.?\s*~?\(?B?\d+")
 TYPED_BOOK_EQUATION = re.compile(r"\bEq(?:uation)?s?\.?\s*~?\(?B\d+")
@@ -42,11 +46,9 @@ def typed_numbers(text):
 
 
 def markdown_cells(path):
-    cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
-    for k, c in enumerate(cells):
-        if c["cell_type"] == "markdown":
-            src = c["source"]
-            yield k, "".join(src) if isinstance(src, list) else src
+    for k, c in enumerate(jupytext.read(path, fmt=chapters.FORMAT).cells):
+        if c.cell_type == "markdown":
+            yield k, c.source
 
 
 def test_the_check_sees_typed_numbers():
@@ -56,17 +58,16 @@ def test_the_check_sees_typed_numbers():
     assert typed_numbers("## Fig. 2: the stability chart") == []
 
 
-@pytest.mark.parametrize("path", sorted(BOOK.glob("*.ipynb")), ids=lambda p: p.name)
+def test_there_are_chapters_and_pages():
+    assert len(CHAPTERS) >= 10 and BOOK / "intro.md" in PAGES
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.name)
 def test_notebook_prose_has_no_typed_figure_numbers(path):
     found = [(k, line) for k, text in markdown_cells(path) for _, line in typed_numbers(text)]
     assert not found, f"{path.name}: typed numbers in markdown cells (cell, line): {found}"
 
 
-@pytest.mark.parametrize("path", sorted(BOOK.glob("*.md")), ids=lambda p: p.name)
+@pytest.mark.parametrize("path", PAGES, ids=lambda p: p.name)
 def test_markdown_pages_have_no_typed_figure_numbers(path):
     assert not typed_numbers(path.read_text(encoding="utf-8"))
-
-
-@pytest.mark.parametrize("path", GENERATORS, ids=lambda p: p.name)
-def test_chapter_generators_write_no_typed_figure_numbers(path):
-    assert not typed_numbers(path.read_text(encoding="utf-8")), path.name

@@ -40,10 +40,18 @@ PARAMS = ("omega", "mass_ratio", "amplitude_ratio")
 
 def _live_chapter():
     for docname in toc_docnames():
-        nb = BOOK_DIR / f"{docname}.ipynb"
+        nb = BOOK_DIR / f"{docname}.md"
         if nb.is_file() and "RollExplorer(" in nb.read_text(encoding="utf-8"):
             return nb
     return None
+
+
+def _as_ipynb(chapter, folder):
+    import jupytext
+
+    path = folder / chapter.with_suffix(".ipynb").name
+    jupytext.write(jupytext.read(chapter, fmt="md:myst"), path, fmt="ipynb")
+    return path
 
 
 @dataclass
@@ -61,6 +69,8 @@ def voila(tmp_path_factory):
         pytest.fail("no notebook of _toc.yml creates a live RollExplorer( to test", pytrace=False)
     assert VOILA.is_file(), f"voila is not installed in the venv ({VOILA})"
     home = tmp_path_factory.mktemp("voila")
+    # voila runs .ipynb files: the chapter's text source, converted as Jupyter opens it (jupytext)
+    nb = _as_ipynb(nb, home)
     env = dict(os.environ, JUPYTER_CONFIG_DIR=str(home / "config"), JUPYTER_RUNTIME_DIR=str(home / "run"),
                IPYTHONDIR=str(home / "ipython"), MPLCONFIGDIR=str(home / "mpl"), MPLBACKEND="Agg")
     port = free_port()
