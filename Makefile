@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.stsbook-installed
 
-.PHONY: book lint test test-unit test-notebooks bench figures clean venv system-packages-book system-packages-test
+.PHONY: book check lint test test-unit test-notebooks bench figures clean venv system-packages-book system-packages-test
 
 venv: $(STAMP)
 
@@ -22,6 +22,10 @@ system-packages-book system-packages-test: system-packages-%:
 
 test: system-packages-test lint test-unit test-notebooks test-browser
 
+# The edit-test loop (under two minutes): lint, then the unit tests not marked slow.
+check: lint $(STAMP)
+	$(BIN)/python -m pytest tests -q -n 2 --ignore=tests/browser -m "not slow"
+
 # ruff with the configuration in pyproject.toml ([tool.ruff]); make test runs it first.
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks scripts book/_ext
@@ -29,8 +33,10 @@ lint: $(STAMP)
 test-unit: $(STAMP)
 	$(BIN)/python -m pytest tests -q -n 2 --ignore=tests/browser
 
+# nbval over the chapters (book/conftest.py reads their MyST Markdown), two at a time: --dist
+# loadscope keeps each chapter's cells on one worker, in order.
 test-notebooks: $(STAMP)
-	$(BIN)/python -m pytest --nbval-lax -q -p no:cacheprovider book
+	$(BIN)/python -m pytest --nbval-lax -q -p no:cacheprovider -n 2 --dist loadscope book
 
 # Browser tests (tests/browser): every page of the built book and its sliders, and the live
 # sliders of a chapter in a voila kernel, driven by Debian's chromium (never a downloaded one).
@@ -38,8 +44,11 @@ test-notebooks: $(STAMP)
 test-browser: system-packages-test book
 	$(BIN)/python -m pytest tests/browser -q -p no:cacheprovider -n 2 --dist loadgroup
 
+# Chapters whose code or package changed are executed first, two at a time, into the build's
+# cache (book/_ext/execute_chapters.py); the build then renders them from it.
 book: system-packages-book $(STAMP)
 	bash book/_ext/fetch_assets.sh
+	$(BIN)/python book/_ext/execute_chapters.py
 	$(BIN)/jupyter-book build -W -n --keep-going .
 	@echo "Open _build/html/index.html in a browser."
 

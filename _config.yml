@@ -8,8 +8,10 @@ copyright: "2024"  # the first year; book/_ext/reader_pages.py extends it to the
 only_build_toc_files: true
 exclude_patterns: [_build, .venv, .git, .pytest_cache, .ci, node_modules, "**.ipynb_checkpoints", README.md, benchmarks, tests, src, figures-out]
 
+# Chapters are executed once and their outputs cached (jupyter-cache) under a key of the package
+# sources (book/_ext/execution_cache.py): a rebuild re-executes only what changed.
 execute:
-  execute_notebooks: force
+  execute_notebooks: cache
   timeout: 300
   allow_errors: false
   stderr_output: error
@@ -48,6 +50,7 @@ sphinx:
     paper_figures: book/_ext
     reader_pages: book/_ext
     phone_figures: book/_ext
+    execution_cache: book/_ext
   config:
     # Equations carry the paper's numbers (book/_ext/paper_equations.py).
     math_numfig: false

@@ -2,6 +2,16 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from stsbook.figures.web import PHONE_ENV
+
+
+@pytest.fixture(autouse=True)
+def book_build_renderings(monkeypatch):
+    """Figures and explorers as the book build makes them: with their phone renderings.
+
+    (Jupyter and nbval make the wide ones only; a test of that unsets the variable itself.)"""
+    monkeypatch.setenv(PHONE_ENV, "1")
+
 
 def _rhs(a, q):
     def f(x, y):

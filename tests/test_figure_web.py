@@ -119,6 +119,18 @@ def test_a_phone_figure_displays_both_renderings_of_the_same_data():
     assert fig._repr_mimebundle_(exclude=["image/png"]) == ({}, {})
 
 
+def test_outside_the_book_build_a_figure_displays_its_wide_rendering_only(monkeypatch):
+    """Jupyter, Voila and nbval (no PHONE_ENV): the wide PNG as before, no phone PNG drawn."""
+    fig, axes = _grid(1, 3)
+    web.attach(fig, figures.phone_layout)
+    data_book, meta_book = fig._repr_mimebundle_()
+    monkeypatch.delenv(web.PHONE_ENV)
+    web.attach(fig, figures.phone_layout)
+    data, meta = fig._repr_mimebundle_()
+    assert web.PHONE_KEY in meta_book["image/png"] and web.PHONE_KEY not in meta["image/png"]
+    assert _record(base64.b64decode(data["image/png"])) == _record(base64.b64decode(data_book["image/png"]))
+
+
 def test_layout_argument_of_registered_figures():
     phone = {n: f for n, f in figures.load_all().items() if f.phone_order}
     plain = {n: f for n, f in figures.load_all().items() if not f.phone_order}

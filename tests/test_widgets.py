@@ -64,6 +64,17 @@ def test_frame_explorer_structure_and_link():
     assert "stsbook-frame-2" in box.stack.children[2]._dom_classes
 
 
+def test_outside_the_book_build_explorers_render_no_phone_frames(monkeypatch):
+    """Jupyter, Voila and nbval: one frame set, the wide one; nothing is drawn for phones."""
+    from stsbook.figures.web import PHONE_ENV
+
+    monkeypatch.delenv(PHONE_ENV)
+    box = base.frame_explorer(lambda p: fig_mode_shape(phases=p), [2, 3], "phases", dpi=30)
+    grid = base.frame_grid_explorer(lambda p, q: fig_mode_shape(phases=p + q), [1, 2], [1, 2], ("p", "q"), dpi=30)
+    assert box.phone_frames == [] and len(box.children) == 2 and len(box.frames) == 2
+    assert grid.phone_frames == [] and len(grid.children) == 3 and len(grid.frames) == 4
+
+
 def test_frame_explorer_phone_frames_are_stacked_and_read_on_a_phone():
     """The phone frame set: a second stack on the same slider, hidden in Jupyter, whose frames
     show their smallest text >= 10 px in a phone's 342-px column (issue 15) and are taller than

@@ -13,6 +13,8 @@ extension writes the phone PNG beside it and wraps the two in a ``<picture>`` el
 The browser fetches exactly one of them: the source whose media query matches, else the
 ``<img>``. So a page weighs what it weighed before, whatever the width, and the one ``<img>``
 keeps the figure's alt text, caption, figure number (``paper_figures.py``) and link target.
+The kernels draw phone renderings only when asked (``stsbook.figures.web.PHONE_ENV``): this
+extension asks, for the kernels of the book build.
 (Two ``<img>`` elements with one hidden by CSS would need ``loading="lazy"`` to save the
 download, and would fetch both once anything makes images eager.) 600 px: above it the
 content column is at least 570 px wide, where the wide figure's 11-px text still stands
@@ -22,6 +24,7 @@ from __future__ import annotations
 
 import base64
 import hashlib
+import os
 import posixpath
 from urllib.parse import quote
 
@@ -30,7 +33,7 @@ from dataclasses import replace
 from docutils import nodes
 from myst_nb.core.render import NbElementRenderer
 
-from stsbook.figures.web import PHONE_KEY, TEXT_KEY, text_record, with_text_chunk
+from stsbook.figures.web import PHONE_ENV, PHONE_KEY, TEXT_KEY, text_record, with_text_chunk
 
 #: the media query under which the phone rendering is shown
 PHONE_MEDIA = "(max-width: 600px)"
@@ -93,6 +96,8 @@ def _skip(self, node):
 
 
 def setup(app):
+    # the kernels that execute the chapters (children of this process) draw the phone renderings
+    os.environ[PHONE_ENV] = "1"
     NbElementRenderer.render_image = _render_image
     others = {fmt: (_pass, _pass) for fmt in ("latex", "text", "man", "texinfo")}
     app.add_node(picture, html=(visit_picture_html, depart_picture_html), **others)

@@ -290,6 +290,13 @@ def frame_stack(pngs, kind, *, start=0, max_width="900px", first_index=0, **layo
     return stack
 
 
+def _wanted(phone):
+    """``phone`` where the phone frames will be served (the book build), else None."""
+    from stsbook.figures import web
+
+    return phone if web.phone_layouts_wanted() else None
+
+
 def _selection_slider(labels, start, description):
     """The kernel-free explorers' slider: one label per frame, linked in the browser."""
     w = widgets()
@@ -338,7 +345,9 @@ def frame_explorer(render, values, description, label=None, initial=None, dpi=72
         figures' ``phone=`` option; same data), at two image pixels per CSS pixel of a phone's
         column, into a second ``Stack`` linked to the same slider (:func:`render_frames`). The
         static book shows one of the two stacks by the media query :data:`PHONE_MEDIA` and
-        fetches only its frames; Jupyter shows the wide one. ``None``: no phone frames.
+        fetches only its frames; Jupyter shows the wide one. ``None``: no phone frames. The
+        phone set is made only where the book build asks for it
+        (:func:`stsbook.figures.web.phone_layouts_wanted`); elsewhere nobody would see it.
     phone_columns : int
         Columns of the phone grid.
 
@@ -357,6 +366,7 @@ def frame_explorer(render, values, description, label=None, initial=None, dpi=72
         Fewer than two values, or two values with the same readout.
     """
     w = widgets()
+    phone = _wanted(phone)
     values, labels = _labels(values, label, "values")
     start = 0 if initial is None else values.index(initial)
     frames, phone_frames = render_frames(render, values, dpi=dpi, phone=phone, phone_columns=phone_columns)
@@ -400,7 +410,8 @@ def frame_grid_explorer(render, outer, inner, descriptions, labels=(None, None),
     max_width : str
         CSS width the frames take at most.
     phone : {"rows", "columns"} or None
-        Reading order of a figure's panels in its phone frames; None: no phone frames.
+        Reading order of a figure's panels in its phone frames; None: no phone frames. As in
+        :func:`frame_explorer`, the phone set is made only for the book build.
     phone_columns : int
         Columns of the phone grid.
 
@@ -419,6 +430,7 @@ def frame_grid_explorer(render, outer, inner, descriptions, labels=(None, None),
         Fewer than two values of a parameter, or two values with the same readout.
     """
     w = widgets()
+    phone = _wanted(phone)
     outer, outer_labels = _labels(outer, labels[0], "outer")
     inner, inner_labels = _labels(inner, labels[1], "inner")
     pairs = [(a, b) for a in outer for b in inner]

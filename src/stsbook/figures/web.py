@@ -13,6 +13,11 @@ A notebook displays a registered figure (or glues it) through the figure's
 
 (:func:`to_png` is the plain encoding the explorers use: the figure at its own size.)
 
+The phone PNG is drawn only where a page will serve it: when the environment variable
+:data:`PHONE_ENV` is ``"1"``, which the book build sets (``book/_ext/phone_figures.py``) for the
+kernels that execute its chapters. In Jupyter, Voila and under nbval a figure displays its wide
+PNG alone, and the explorers (:mod:`stsbook.explorers.base`) render no phone frame set.
+
 Both PNGs carry, as the text chunk :data:`TEXT_KEY`, the height in image pixels of the
 smallest text the renderer drew (font size in points x dpi / 72), so a browser test can tell
 how tall that text stands on screen from the image's displayed width.
@@ -23,6 +28,7 @@ import base64
 import copy
 import functools
 import io
+import os
 import struct
 import zlib
 
@@ -32,6 +38,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 TEXT_KEY = "stsbook:smallest-text-px"
 #: key of the phone PNG (base64) in the ``image/png`` output metadata
 PHONE_KEY = "stsbook-phone-png"
+#: environment variable that asks for the phone renderings ("1"); the book build sets it
+PHONE_ENV = "STSBOOK_PHONE_LAYOUTS"
 #: image pixels per CSS pixel of the phone rendering (phones have 2-3 device pixels per CSS px)
 PHONE_DENSITY = 2
 
@@ -247,6 +255,18 @@ def mimebundle(fig, phone=None, include=None, exclude=None):
     return data, ({"image/png": meta} if meta else {})
 
 
+def phone_layouts_wanted():
+    """Whether figures and explorers are to carry their phone renderings (:data:`PHONE_ENV`).
+
+    Returns
+    -------
+    bool
+        True where the environment variable :data:`PHONE_ENV` is ``"1"``: in the kernels of the
+        book build, whose pages serve the phone renderings. Elsewhere nobody sees them.
+    """
+    return os.environ.get(PHONE_ENV) == "1"
+
+
 def attach(fig, phone=None):
     """Make IPython display ``fig`` through :func:`mimebundle`.
 
@@ -255,12 +275,13 @@ def attach(fig, phone=None):
     fig : matplotlib.figure.Figure
         The wide figure.
     phone : callable, optional
-        Its phone layout, as for :func:`mimebundle`.
+        Its phone layout, as for :func:`mimebundle`; used only where
+        :func:`phone_layouts_wanted` (the book build), and drawn when the figure is displayed.
 
     Returns
     -------
     matplotlib.figure.Figure
         ``fig``, with ``_repr_mimebundle_`` set.
     """
-    fig._repr_mimebundle_ = functools.partial(mimebundle, fig, phone)
+    fig._repr_mimebundle_ = functools.partial(mimebundle, fig, phone if phone_layouts_wanted() else None)
     return fig
