@@ -28,7 +28,7 @@ check: lint $(STAMP)
 
 # ruff with the configuration in pyproject.toml ([tool.ruff]); make test runs it first.
 lint: $(STAMP)
-	$(BIN)/ruff check src tests benchmarks scripts book/_ext
+	$(BIN)/ruff check src tests benchmarks scripts book/_ext book/conftest.py
 
 test-unit: $(STAMP)
 	$(BIN)/python -m pytest tests -q -n 2 --ignore=tests/browser
