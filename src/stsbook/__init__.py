@@ -14,7 +14,7 @@ A tested reproduction of Bainum, Diarra & Kumar (1985). The tree reads as the ph
   ``pitch_length`` (the linear equations), ``floquet`` (the 4x4 Floquet analysis the paper
   recommends), ``forced`` (periodic forced response), ``chart`` (charts, critical amplitudes),
   ``resonances``, ``roll_coupling`` (in-plane feedback into roll)
-- :mod:`stsbook.consistent`   the action-reaction-consistent first-order roll theory (issue 11):
+- :mod:`stsbook.consistent`   the action-reaction-consistent first-order roll theory (book chapter "A consistent first-order theory"):
   ``response``, ``roll``, ``chart``, ``modal``, ``variational``, ``verdict``, ``second_order``
 - :mod:`stsbook.tether`       the tether itself: ``transverse_galerkin`` and ``mode_frequencies``
   (transverse modes, where Omega comes from), ``mode_tongues``, and the free lumped-mass tether

@@ -98,6 +98,49 @@ def anchors_of(path):
     return frozenset(p.ids)
 
 
+class _Text(html.parser.HTMLParser):
+    """The text a reader sees: character data outside ``<script>``, ``<style>`` and ``<template>``."""
+
+    _HIDDEN = {"script", "style", "template"}
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.parts, self._hidden = [], 0
+
+    def handle_starttag(self, tag, attrs):
+        self._hidden += tag in self._HIDDEN
+
+    def handle_endtag(self, tag):
+        self._hidden -= tag in self._HIDDEN and self._hidden > 0
+
+    def handle_data(self, data):
+        if not self._hidden:
+            self.parts.append(data)
+
+
+def text_of(path):
+    """The text content of a static HTML file, whitespace runs collapsed to one space."""
+    p = _Text()
+    p.feed(Path(path).read_text(encoding="utf-8", errors="replace"))
+    return re.sub(r"\s+", " ", " ".join(p.parts))
+
+
+#: Words about how the work was organised, which a reader of the book must never meet: tracker
+#: numbers ("issue 11", "issues 11/12", "issue #13"), "the issue" / "this issue" (not "issues a
+#: warning", "the code issues"), and review ("review found", "reviewer", not "preview").
+INTERNAL_VOCABULARY = re.compile(
+    r"\bissues?\s*(?:#\s*)?\d+"
+    r"|\b(?:the|this|that)\s+issue\b(?!s)"
+    r"|\breview(?:s|ed|ers?|ing)?\b"
+    r"|\bpull\s+requests?\b",
+    re.IGNORECASE)
+
+
+def internal_vocabulary(text):
+    """Every match of :data:`INTERNAL_VOCABULARY` in ``text``, with 40 characters of context."""
+    return [text[max(m.start() - 40, 0):m.end() + 40] for m in INTERNAL_VOCABULARY.finditer(text)]
+
+
 _STATE = re.compile(r'<script type="application/vnd\.jupyter\.widget-state\+json">(.*?)</script>', re.S)
 _VIEW = re.compile(r'<script type="application/vnd\.jupyter\.widget-view\+json">(.*?)</script>', re.S)
 

@@ -1,4 +1,4 @@
-"""The action-reaction-consistent first-order roll theory (issue 11).
+"""The action-reaction-consistent first-order roll theory.
 
 - ``response``  the O(A0) periodic in-plane response (pitch, length) under each tension law,
   at constant length (closed form), for the consistent and the paper's model

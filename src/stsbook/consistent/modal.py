@@ -1,4 +1,4 @@
-r"""First moments of the true tether modes, and the pumping they would give (H4 of issue 11).
+r"""First moments of the true tether modes, and the pumping they would give (hypothesis H4).
 
 Eq. 19's pumping coefficient comes from the first moment of the wave,
 :math:`B_0 = 2a\,s/(\mu + 1/3)` with :math:`s = \int x q\,dm/(A_0 m_t l_c^2)`: :math:`1/\pi` for

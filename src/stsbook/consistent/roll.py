@@ -36,7 +36,7 @@ Models
     (internal forces cancel).
 ``"paper-feedback"``
     The same equation along the in-plane response of the paper's model (Eq. 18's forcing; what
-    :func:`stsbook.inplane.roll_coupling.coupled_roll_floquet` evaluated before issue 11).
+    :func:`stsbook.inplane.roll_coupling.coupled_roll_floquet` evaluated before the consistent model became the default).
 
 At constant length the consistent model has :math:`D = 0` exactly: the pumping cancels.
 """

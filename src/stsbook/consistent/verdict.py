@@ -10,7 +10,7 @@ r"""The key numbers of the consistent theory at the paper's own points, and the 
 * ``"paper-feedback"``: the same first-order theory along the paper's in-plane response (Ref. 4
   law, and constant length),
 
-and decides the hypotheses of issue 11 from computed evidence (:func:`hypotheses`). Every entry
+and decides the hypotheses H1-H4 of the consistent theory from computed evidence (:func:`hypotheses`). Every entry
 names its model.
 """
 from __future__ import annotations
@@ -101,7 +101,7 @@ class PaperPoints:
 
 
 def hypotheses():
-    r"""Verdicts on H1-H4 of issue 11, each decided by a computation.
+    r"""Verdicts on the hypotheses H1-H4 of the consistent theory, each decided by a computation.
 
     * H1: the consistent pitch forcing of the derivation equals :math:`a m_t(\Omega^2 - 3)/\pi`
       (sympy, :mod:`stsbook.model.derivation`), and the paper's :math:`-3a m_t/\pi`.

@@ -10,7 +10,7 @@ the module you need:
 * :mod:`stsbook.explorers.nonlinear` -- the live explorer of the nonlinear model.
 * :mod:`stsbook.explorers.consistent` -- the consistent first-order roll theory.
 * :mod:`stsbook.explorers.tether` -- the free-tether chapter's driven-wave explorer.
-* :mod:`stsbook.explorers.drag` -- the state-dependent drag (issue 13).
+* :mod:`stsbook.explorers.drag` -- the state-dependent drag.
 * :mod:`stsbook.explorers.inplane` -- coupled pitch-length stability.
 * :mod:`stsbook.explorers.atmosphere` -- Fig. 4: the rotating atmosphere.
 * :mod:`stsbook.explorers.modes` -- tether modes against the roll tongues.

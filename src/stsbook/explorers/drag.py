@@ -1,4 +1,4 @@
-r"""Sliders of the state-dependent drag: the open inputs of the drag model (issue 13).
+r"""Sliders of the state-dependent drag: the open inputs of the drag model.
 
 :func:`drag_numbers` is the computation (no widgets): the tilt, the drag damping and the roll
 growth with and without drag for one set of open inputs, with the keys of ``stsbook roll --drag

@@ -10,8 +10,8 @@ Modules:
 - ``atmosphere_figs``: Figures and sliders of the Fig. 4 section: the rotating atmosphere and
   forced plus parametric roll
 - ``consistent_figs``: Figures of the chapter "A consistent first-order theory"
-  (stsbook.consistent, issue 11)
-- ``drag_figs``: Figures of the state-dependent drag (issue 13): tilt, damping against growth,
+  (stsbook.consistent)
+- ``drag_figs``: Figures of the state-dependent drag: tilt, damping against growth,
   detuned tongues, Fig. 4
 - ``geometry_figs``: The geometry of the paper's system: Fig. 1 and the prescribed tether mode
   (Eq. 11)
@@ -26,7 +26,7 @@ Modules:
 - ``roll_figs``: The roll's time history: the paper's Fig. 3
 - ``stability_figs``: Roll stability charts: the Ince-Strutt chart, the paper's Fig. 2, tongue
   widths, e-folding times
-- ``style``: One place for how the book's figures are sized for the web (issue 15)
+- ``style``: One place for how the book's figures are sized for the web
 - ``tether_figs``: Figures of the chapter "A free tether" (the lumped-mass chain of
   :mod:`stsbook.tether.chain`)
 - ``web``: What a web page gets for a registered figure: its PNG, the phone PNG, their smallest

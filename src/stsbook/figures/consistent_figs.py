@@ -1,4 +1,4 @@
-"""Figures of the chapter "A consistent first-order theory" (stsbook.consistent, issue 11).
+"""Figures of the chapter "A consistent first-order theory" (stsbook.consistent).
 
 Every panel names its model: "paper (Eq. 19)", "consistent" (internal forces cancel) with its
 tension law or constant length, or "paper's in-plane model" (the same first-order roll equation

@@ -1,4 +1,4 @@
-r"""Figures of the state-dependent drag (issue 13): tilt, damping against growth, detuned tongues, Fig. 4.
+r"""Figures of the state-dependent drag: tilt, damping against growth, detuned tongues, Fig. 4.
 
 Registered names (``stsbook figures --list``):
 

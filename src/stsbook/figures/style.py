@@ -1,4 +1,4 @@
-"""One place for how the book's figures are sized for the web (issue 15).
+"""One place for how the book's figures are sized for the web.
 
 The book shows a figure as IPython's inline backend hands it over: a PNG at the figure's
 dpi with ``bbox_inches="tight"`` (0.1 in padding on each side), at its natural width, shrunk

@@ -30,7 +30,7 @@ subsatellite on the undeformed line, and the gravity-gradient matrix computed
 from the Euler sequence of Fig. 1. They agree term by term with
 :func:`stsbook.model.linearization.linearize` of the paper's model
 (``newton_euler(PAPER)``, tested): this module is the paper's model. With internal forces that
-cancel (the derivation's default since issue 11) the pure pitch forcing is
+cancel (the derivation's default) the pure pitch forcing is
 :math:`(3 - \Omega^2)/\pi` instead of :math:`3/\pi` and the :math:`3\epsilon\cos/\pi` term becomes
 :math:`-(\Omega^2 - 3)\epsilon\cos/\pi`; see :mod:`stsbook.consistent`. Differences from the printed
 equations:

@@ -19,7 +19,7 @@ Two exact properties hold at every :math:`N` (tested): the rigid mode :math:`w_i
 :math:`\Omega = \sqrt3` in plane and :math:`2` out of plane, since
 :math:`T_{i+1} - T_i = -3m_is_i`; and the first moment :math:`F = \sum m_i s_i w_i` of any
 in-plane motion obeys :math:`F'' + 3F = 0`, because the flexible modes are mass-orthogonal to the
-rigid one (the discrete form of issue 11's hypothesis H2). The flexible frequencies converge to the
+rigid one (the discrete form of the consistent theory's hypothesis H2). The flexible frequencies converge to the
 continuum ones as :math:`N^{-2}` (second-order lumping; the chapter measures the order).
 
 The symmetric problem :math:`M^{-1/2}KM^{-1/2}` is tridiagonal and solved with

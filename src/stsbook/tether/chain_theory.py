@@ -13,7 +13,7 @@ mode,
            F = \sum_i m_i s_i w_i, \quad I = \sum_i m_i s_i^2,
 
 with :math:`w = -y` the in-plane displacement. This is the consistent first-order roll equation at
-constant length (issue 11, H2): the roll is pumped only by the rate of change of the *first moment*
+constant length (hypothesis H2 of the consistent theory): the roll is pumped only by the rate of change of the *first moment*
 of the whole in-plane displacement. For the paper's prescribed wave
 :math:`w = A_0\cos\Omega\tau\sin\pi s` it gives :math:`2F'/I = -B_0\Omega\sin\Omega\tau`
 exactly (the :math:`B_0` of Eq. 19), but a free chain has :math:`F'' + 3F = 0`
