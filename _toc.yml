@@ -5,6 +5,7 @@ parts:
   - caption: The paper, section by section
     chapters:
       - file: book/introduction
+      - file: book/findings
       - file: book/equations_of_motion
       - file: book/linearization
       - file: book/floquet_theory
