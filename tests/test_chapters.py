@@ -174,3 +174,12 @@ def test_the_cache_folder_is_the_current_keys_and_older_ones_go(tmp_path):
     path = execution_cache.cache_path(tmp_path / "html")
     assert path.parent == tmp_path / ".jupyter_cache" and path.name == execution_cache.execution_key()[:16]
     assert not old.exists()
+
+
+def test_a_page_that_pastes_from_a_changed_page_is_outdated():
+    sources = {"book/intro": "1. {glue:text}`findings.md::finding-eq19`",
+               "book/conclusions": "x {glue:text}`findings.md::finding-drag` {glue:text}`c1-verdict`",
+               "book/findings": "{glue:text}`finding-eq19`", "book/notation": "no paste"}
+    assert execution_cache.pasting_docs(sources, {"book/findings"}) == {"book/intro", "book/conclusions"}
+    assert execution_cache.pasting_docs(sources, {"book/notation"}) == set()
+    assert execution_cache.pasting_docs(sources, {"book/findings", "book/intro"}) == {"book/conclusions"}

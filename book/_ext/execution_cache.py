@@ -18,6 +18,8 @@ before the build.
 from __future__ import annotations
 
 import hashlib
+import posixpath
+import re
 import shutil
 from pathlib import Path
 
@@ -81,9 +83,43 @@ def _configure(app, config):
     app.stsbook_build_key = execution_key() + _digest(RENDER_INPUTS)
 
 
+#: a cross-document glue paste, ``{glue:text}`findings.md::finding-eq19``` -> ``findings``
+_PASTE = re.compile(r"\{glue(?::\w+)?\}`([^`:]+?)\.(?:md|ipynb)::")
+
+
+def pasting_docs(sources, docs):
+    """The documents whose text pastes a glued value from one of ``docs``.
+
+    Sphinx re-writes a page only when its own source changed, so a page that pastes from a
+    changed page (the landing page and the conclusions paste the findings' sentences) must be
+    named outdated too, or it keeps the old text.
+
+    Parameters
+    ----------
+    sources : dict
+        docname -> source text.
+    docs : set of str
+        The changed docnames.
+
+    Returns
+    -------
+    set of str
+    """
+    out = set()
+    for name, text in sources.items():
+        for path in _PASTE.findall(text):
+            if posixpath.normpath(posixpath.join(posixpath.dirname(name), path)) in docs:
+                out.add(name)
+    return out - set(docs)
+
+
 def _outdated(app, env, added, changed, removed):
     if getattr(env, "stsbook_build_key", None) == app.stsbook_build_key:
-        return []
+        touched = set(added) | set(changed)
+        if not touched:
+            return []
+        sources = {d: Path(env.doc2path(d)).read_text(encoding="utf-8") for d in env.found_docs}
+        return sorted(pasting_docs(sources, touched))
     env.stsbook_build_key = app.stsbook_build_key
     return sorted(env.found_docs - set(added) - set(changed) - set(removed))
 
