@@ -2,7 +2,7 @@
 
 findings.md defines each finding's sentence in its ``FINDINGS`` dictionary and glues it as
 ``finding-<key>``; the landing page (book/intro.md) and the conclusions paste the sentences with
-``{glue:text}`findings.md::finding-<key>```, so they cannot drift apart. These tests check that
+``{glue:text}`findings.md::finding-<key>:s```, so they cannot drift apart. These tests check that
 the landing page lists every finding, in order, and that no page pastes a finding that does not
 exist (the build would also warn; this says which).
 """
@@ -15,7 +15,7 @@ from pathlib import Path
 import jupytext
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
-PASTE = re.compile(r"\{glue:text\}`findings\.md::finding-([\w-]+)`")
+PASTE = re.compile(r"\{glue:text\}`findings\.md::finding-([\w-]+):s`")
 
 
 def _findings():
