@@ -1,19 +1,16 @@
-"""The CLI contract of `stsbook roll`, `tongues`, `chart` and `figures` (run as real subprocesses)."""
+"""The CLI contract of `stsbook roll`, `tongues`, `chart` and `figures` (run in this process by
+`cli_runner.run_cli`, through the entry point `python -m stsbook` calls; `python -m stsbook` itself is
+run as a real subprocess)."""
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli as run
+from cli_runner import run_process
 from scipy.special import mathieu_a, mathieu_b
 
 from stsbook.roll.equation import b0
-
-
-def run(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", *args], capture_output=True, text=True, timeout=300)
-    return p.returncode, p.stdout, p.stderr
 
 
 def test_roll_json_contract():
@@ -91,9 +88,13 @@ def test_chart_csv_and_png(tmp_path):
     assert (tmp_path / "c.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.slow
 def test_python_dash_m_and_help():
-    rc, out, _ = run("--help")
+    rc, out, _ = run_process("--help")
     assert rc == 0 and "roll" in out and "Omega" in out
+
+
+def test_help_of_each_command():
     for sub in ("roll", "tongues", "chart", "figures"):
         rc, out, _ = run(sub, "--help")
         assert rc == 0 and "usage" in out

@@ -1,22 +1,17 @@
-"""`stsbook roll` and `stsbook chart` with --model consistent (issue 11), run as real subprocesses.
+"""`stsbook roll` and `stsbook chart` with --model consistent (issue 11), run in this process
+(`cli_runner.run_cli`).
 
 References: the full nonlinear model's small-roll Floquet rate (stsbook.consistent.variational),
 Eq. 19's engine for the default model, and the closed form (zero pumping) at constant length.
 """
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli as run
 
 from stsbook.consistent.variational import nonlinear_roll
 from stsbook.roll.floquet import floquet_roll
-
-
-def run(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", *args], capture_output=True, text=True, timeout=300)
-    return p.returncode, p.stdout, p.stderr
 
 
 POINT = ("--omega", "4", "--mass-ratio", "0.01", "--amplitude", "0.005")

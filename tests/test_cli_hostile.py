@@ -1,4 +1,5 @@
-"""Hostile input to every command, as a new user or a tester would type it (real subprocesses).
+"""Hostile input to every command, as a new user or a tester would type it (run in this process by
+`cli_runner.run_cli`; what only a process shows, a full disk, a broken pipe, Ctrl-C, as real subprocesses).
 
 The promise (README): every failure is ONE line on stderr naming the flag and what is valid;
 exit 2 for a bad argument (output paths included, checked before computing), 1 for a failure of
@@ -12,17 +13,12 @@ import sys
 import time
 
 import pytest
+from cli_runner import run_cli as run
 
 ROLL = ["--omega", "4", "--mass-ratio", "2", "--amplitude", "0.01"]
 SIM = ["simulate", "--omega", "4", "--mass-ratio", "0.01", "--amplitude", "0.2"]
 CHART = ["chart", "--omega", "1:5:20", "--mass-ratio", "0:1:10", "--amplitude", "0.1"]
 TETHER = ["tether", "--mass-ratio", "2", "--amplitude", "0.01", "--orbits", "0.1", "--beads", "4"]
-
-
-def run(*args, timeout=120, **kw):
-    p = subprocess.run([sys.executable, "-m", "stsbook", *args], capture_output=True, text=True,
-                       timeout=timeout, **kw)
-    return p.returncode, p.stdout, p.stderr
 
 
 def one_line(err):
@@ -136,6 +132,7 @@ def test_modes_beyond_the_roll_range_say_so():
     assert "beyond the roll model's range" in err and len(err.strip().splitlines()) <= 2
 
 
+@pytest.mark.slow
 def test_full_disk_on_stdout_exit_1_one_line():
     if not os.path.exists("/dev/full"):
         pytest.skip("no /dev/full on this system")
@@ -146,6 +143,7 @@ def test_full_disk_on_stdout_exit_1_one_line():
     assert re.search("cannot write stdout: No space left", one_line(p.stderr))
 
 
+@pytest.mark.slow
 def test_broken_pipe_is_quiet():
     p = subprocess.Popen([sys.executable, "-m", "stsbook", "modes", "--mass-ratio", "2", "--count", "50"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
@@ -168,6 +166,7 @@ def test_version_bare_usage_and_help_from_the_validators():
         assert rc == 0 and f"[{OMEGA_MIN:g}, {OMEGA_MAX:g}]" in " ".join(out.split()), cmd
 
 
+@pytest.mark.slow
 def test_interrupted_chart_leaves_the_old_file_intact(tmp_path):
     """SIGINT while a chart is being written over an existing CSV: the old file survives byte for
     byte, no temporary file is left, one line on stderr, exit 130."""

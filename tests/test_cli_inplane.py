@@ -1,18 +1,15 @@
-"""The CLI contract of `stsbook inplane` (run as a real subprocess)."""
+"""The CLI contract of `stsbook inplane` (run in this process by `cli_runner.run_cli`)."""
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli
 from scipy.linalg import eigvals, solve_continuous_are
 
 
 def run(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", "inplane", *args], capture_output=True,
-                       text=True, timeout=300)
-    return p.returncode, p.stdout, p.stderr
+    return run_cli("inplane", *args)
 
 
 def rigid(mu):

@@ -1,4 +1,4 @@
-"""The CLI contract of `stsbook modes` (run as real subprocesses).
+"""The CLI contract of `stsbook modes` (run in this process by `cli_runner.run_cli`).
 
 Expected numbers are closed forms: the rigid librations sqrt(3) and 2, the massless-subsatellite
 Legendre frequencies Omega^2 = 3k(2k - 1), Omega_out^2 = Omega_in^2 + 1, and scipy's Mathieu
@@ -6,17 +6,14 @@ characteristic value for the tongue edge.
 """
 import json
 import math
-import subprocess
-import sys
 
 import pytest
+from cli_runner import run_cli
 from scipy.special import mathieu_b
 
 
 def run(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", "modes", *args], capture_output=True, text=True,
-                       timeout=300)
-    return p.returncode, p.stdout, p.stderr
+    return run_cli("modes", *args)
 
 
 def test_json_contract_massless_limit():

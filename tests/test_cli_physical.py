@@ -3,19 +3,13 @@
 refused with one line naming the flag, JSON echoing both the physical and the dimensionless values."""
 import json
 import math
-import subprocess
-import sys
 
 import pytest
+from cli_runner import run_cli as run
 
 GM, RE = 3.986004418e14, 6378137.0          # WGS 84 / IERS, as published
 SKYHOOK = ["--orbit-altitude-km", "220", "--tether-length-km", "100", "--subsatellite-mass-kg", "170",
            "--tether-mass-kg", "85", "--wave-amplitude-m", "1000"]
-
-
-def run(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", *args], capture_output=True, text=True, timeout=120)
-    return p.returncode, p.stdout, p.stderr
 
 
 @pytest.mark.parametrize("command", ["roll", "simulate"])

@@ -4,11 +4,10 @@ import json
 import pathlib
 import re
 import shlex
-import subprocess
-import sys
 
 import jupytext
 import pytest
+from cli_runner import run_cli
 
 PAGE = pathlib.Path(__file__).resolve().parents[1] / "book" / "cli_reference.md"
 
@@ -92,9 +91,9 @@ def test_documented_keys_and_types_match_the_output(command, tmp_path):
     seen = {}
     for example in SECTIONS[command]["examples"]:
         argv = shlex.split(example.replace("{tmp}", str(tmp_path / "figs")))[1:]
-        p = subprocess.run([sys.executable, "-m", "stsbook", *argv], capture_output=True, text=True, timeout=300)
-        assert p.returncode == 0, (example, p.stderr)
-        for k, vals in flatten(json.loads(p.stdout)).items():
+        rc, out, err = run_cli(*argv)
+        assert rc == 0, (example, err)
+        for k, vals in flatten(json.loads(out)).items():
             seen.setdefault(k, []).extend(vals)
     documented = SECTIONS[command]["keys"]
     assert sorted(set(seen) - set(documented)) == [], "keys in the output but not on the page"

@@ -1,30 +1,14 @@
 """`stsbook simulate`: JSON contract against independent solutions, output files, bad input (exit 2)."""
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli, run_process
 from scipy.integrate import solve_ivp
 
-from stsbook.cli import main
 
 BASE = ["simulate", "--omega", "4", "--mass-ratio", "0.01", "--amplitude", "0.2"]
-
-
-def run_proc(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", *args], capture_output=True, text=True, timeout=300)
-    return p.returncode, p.stdout, p.stderr
-
-
-def run_inproc(argv, capsys):
-    try:
-        rc = main(argv)
-    except SystemExit as exc:          # argparse errors
-        rc = exc.code
-    out, err = capsys.readouterr()
-    return rc, out, err
 
 
 def _direct(omega, mu, amp, phi0, orbits, forcing=None):
@@ -38,7 +22,7 @@ def _direct(omega, mu, amp, phi0, orbits, forcing=None):
 
 
 def test_issue_command_line_json_keys_and_values():
-    rc, out, err = run_proc(*BASE, "--orbits", "20", "--phi0-deg", "0.02", "--json")
+    rc, out, err = run_cli(*BASE, "--orbits", "20", "--phi0-deg", "0.02", "--json")
     assert rc == 0, err
     d = json.loads(out)
     for key in ("max_roll_deg", "final_roll_deg", "orbits_to_1deg"):
@@ -50,14 +34,14 @@ def test_issue_command_line_json_keys_and_values():
     assert d["orbits_to_1deg"] == pytest.approx(first, abs=2e-3)
 
 
-def test_atmosphere_run_with_parametric_term_off_matches_closed_form(capsys):
+def test_atmosphere_run_with_parametric_term_off_matches_closed_form():
     """A0/lc = 0: phi = phi_p + (phi0 - phi_p(0)) cos 2 tau - phi_p'(0)/2 sin 2 tau, harmonic by harmonic."""
     from stsbook.environment.atmosphere import PAPER_DRAG
     from stsbook.environment.forced_roll import fig4_forcing
 
-    rc, out, err = run_inproc(["simulate", "--omega", "4", "--mass-ratio", "0.01", "--amplitude", "0",
+    rc, out, err = run_cli("simulate", "--omega", "4", "--mass-ratio", "0.01", "--amplitude", "0",
                                "--orbits", "3", "--phi0-deg", "0.02", "--atmosphere", "--inclination",
-                               "90", "--json"], capsys)
+                               "90", "--json")
     assert rc == 0, err
     d = json.loads(out)
     f = fig4_forcing(0.01, model=PAPER_DRAG, normalisation="dynamics")
@@ -73,25 +57,25 @@ def test_atmosphere_run_with_parametric_term_off_matches_closed_form(capsys):
     assert d["atmosphere"] is True and d["forcing_first_harmonic_deg"] > 0
 
 
-def test_never_reaching_one_degree_is_null(capsys):
-    rc, out, _ = run_inproc(["simulate", "--omega", "4", "--mass-ratio", "0.01", "--amplitude", "0",
-                             "--orbits", "2", "--json"], capsys)
+def test_never_reaching_one_degree_is_null():
+    rc, out, _ = run_cli("simulate", "--omega", "4", "--mass-ratio", "0.01", "--amplitude", "0",
+                             "--orbits", "2", "--json")
     d = json.loads(out)
     assert rc == 0 and d["orbits_to_1deg"] is None
     assert d["max_roll_deg"] == pytest.approx(0.02, rel=1e-9)       # phi0 cos 2 tau
     assert d["final_roll_deg"] == pytest.approx(0.02, rel=1e-6)
 
 
-def test_equatorial_atmosphere_adds_nothing(capsys):
+def test_equatorial_atmosphere_adds_nothing():
     args = BASE + ["--orbits", "3", "--json"]
-    _, out0, _ = run_inproc(args, capsys)
-    _, out1, _ = run_inproc(args + ["--atmosphere", "--inclination", "0"], capsys)
+    _, out0, _ = run_cli(*args)
+    _, out1, _ = run_cli(*args + ["--atmosphere", "--inclination", "0"])
     assert json.loads(out1)["final_roll_deg"] == pytest.approx(json.loads(out0)["final_roll_deg"], rel=1e-9)
 
 
-def test_out_csv_and_png(tmp_path, capsys):
+def test_out_csv_and_png(tmp_path):
     csv = tmp_path / "roll.csv"
-    rc, out, err = run_inproc(BASE + ["--orbits", "2", "--atmosphere", "--out", str(csv)], capsys)
+    rc, out, err = run_cli(*BASE + ["--orbits", "2", "--atmosphere", "--out", str(csv)])
     assert rc == 0, err
     data = np.loadtxt(csv, delimiter=",", skiprows=1)
     header = csv.read_text().splitlines()[0].split(",")
@@ -99,7 +83,7 @@ def test_out_csv_and_png(tmp_path, capsys):
     assert data.shape[0] == 401 and data[-1, 0] == pytest.approx(2.0)
     assert data[0, 2] == pytest.approx(0.02)
     png = tmp_path / "roll.png"
-    rc, _, err = run_inproc(BASE + ["--orbits", "2", "--out", str(png)], capsys)
+    rc, _, err = run_cli(*BASE + ["--orbits", "2", "--out", str(png)])
     assert rc == 0, err
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
@@ -129,14 +113,14 @@ def test_out_csv_and_png(tmp_path, capsys):
     (["--density-scale", "2"], "--density-scale"),
     (["--out", "roll.txt"], "--out"),
 ])
-def test_bad_input_one_line_exit_2(extra, word, capsys):
+def test_bad_input_one_line_exit_2(extra, word):
     argv = list(BASE)
     # replace an existing option's value, or append
     if extra[0] in argv:
         i = argv.index(extra[0])
         argv[i + 1] = extra[1]
         extra = extra[2:]
-    rc, out, err = run_inproc(argv + extra, capsys)
+    rc, out, err = run_cli(*argv + extra)
     assert rc == 2
     lines = err.strip().splitlines()
     assert len(lines) == 1, err
@@ -145,6 +129,7 @@ def test_bad_input_one_line_exit_2(extra, word, capsys):
     assert "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_missing_required_parameter_subprocess():
-    rc, out, err = run_proc("simulate", "--omega", "4", "--mass-ratio", "0.01")
+    rc, out, err = run_process("simulate", "--omega", "4", "--mass-ratio", "0.01")
     assert rc == 2 and len(err.strip().splitlines()) == 1 and "--amplitude" in err

@@ -1,38 +1,25 @@
 """`stsbook tether`: JSON contract against independent results, output files, bad input (exit 2)."""
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli
 
-from stsbook.cli import main
 from stsbook.tether.mode_frequencies import natural_frequencies
 
 KEYS = ("natural_omega", "roll_max_deg", "roll_final_deg", "roll_growth_per_orbit", "jacobi_rel_drift",
         "beads")
 
 
-def run_proc(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", "tether", *args], capture_output=True, text=True,
-                       timeout=300)
-    return p.returncode, p.stdout, p.stderr
-
-
-def run_inproc(argv, capsys):
-    try:
-        rc = main(["tether", *argv])
-    except SystemExit as exc:
-        rc = exc.code
-    out, err = capsys.readouterr()
-    return rc, out, err
+def run(*args):
+    return run_cli("tether", *args)
 
 
 def test_issue_command_line_json_keys_and_rigid_roll_libration():
     """A straight chain rolled by 1 deg librates as the rigid body of the Newton-Euler model."""
     from stsbook.model.dynamics import simulate
-    rc, out, err = run_proc("--mass-ratio", "0.5", "--amplitude", "0", "--beads", "6", "--orbits", "1.1",
+    rc, out, err = run("--mass-ratio", "0.5", "--amplitude", "0", "--beads", "6", "--orbits", "1.1",
                             "--mode", "1", "--roll0-deg", "1", "--json")
     assert rc == 0, err
     assert err == ""                                      # no progress bar off a terminal
@@ -49,9 +36,9 @@ def test_issue_command_line_json_keys_and_rigid_roll_libration():
     assert d["jacobi_rel_drift"] < 1e-8
 
 
-def test_first_flexible_mode_frequency_tends_to_the_continuum(capsys):
-    rc, out, err = run_inproc(["--mass-ratio", "2", "--amplitude", "0.001", "--beads", "60", "--orbits",
-                               "0.2", "--json"], capsys)
+def test_first_flexible_mode_frequency_tends_to_the_continuum():
+    rc, out, err = run("--mass-ratio", "2", "--amplitude", "0.001", "--beads", "60", "--orbits",
+                               "0.2", "--json")
     assert rc == 0, err
     d = json.loads(out)
     ref = natural_frequencies(2.0, count=2)[1]
@@ -59,10 +46,10 @@ def test_first_flexible_mode_frequency_tends_to_the_continuum(capsys):
 
 
 @pytest.mark.parametrize("ext", [".csv", ".npz"])
-def test_out_writes_the_time_series(tmp_path, ext, capsys):
+def test_out_writes_the_time_series(tmp_path, ext):
     path = tmp_path / f"run{ext}"
-    rc, out, err = run_inproc(["--mass-ratio", "0.1", "--amplitude", "0.01", "--beads", "6", "--orbits",
-                               "0.5", "--samples-per-orbit", "20", "--out", str(path)], capsys)
+    rc, out, err = run("--mass-ratio", "0.1", "--amplitude", "0.01", "--beads", "6", "--orbits",
+                               "0.5", "--samples-per-orbit", "20", "--out", str(path))
     assert rc == 0, err
     assert path.exists() and "wrote" in out
     if ext == ".npz":
@@ -75,20 +62,20 @@ def test_out_writes_the_time_series(tmp_path, ext, capsys):
         assert np.loadtxt(path, delimiter=",", skiprows=1).shape == (11, len(header))
 
 
-def test_no_roll_gives_null_growth(capsys):
-    rc, out, err = run_inproc(["--mass-ratio", "0.1", "--amplitude", "0.01", "--beads", "6", "--orbits",
-                               "0.5", "--roll0-deg", "0", "--json"], capsys)
+def test_no_roll_gives_null_growth():
+    rc, out, err = run("--mass-ratio", "0.1", "--amplitude", "0.01", "--beads", "6", "--orbits",
+                               "0.5", "--roll0-deg", "0", "--json")
     assert rc == 0, err
     d = json.loads(out)
     assert d["roll_growth_per_orbit"] is None and d["roll_max_deg"] == 0.0
-    rc, out, err = run_inproc(["--mass-ratio", "0.1", "--amplitude", "0.01", "--beads", "6", "--orbits",
-                               "0.5", "--roll0-deg", "0"], capsys)
+    rc, out, err = run("--mass-ratio", "0.1", "--amplitude", "0.01", "--beads", "6", "--orbits",
+                               "0.5", "--roll0-deg", "0")
     assert rc == 0 and "no roll to fit" in out, err
 
 
-def test_drive_json(capsys):
-    rc, out, err = run_inproc(["--mass-ratio", "0.5", "--amplitude", "0.005", "--beads", "8", "--orbits",
-                               "0.5", "--drive-omega", "4", "--json"], capsys)
+def test_drive_json():
+    rc, out, err = run("--mass-ratio", "0.5", "--amplitude", "0.005", "--beads", "8", "--orbits",
+                               "0.5", "--drive-omega", "4", "--json")
     assert rc == 0, err
     d = json.loads(out)
     assert d["drive_omega"] == 4.0 and d["drive_amplitude"] > 0
@@ -109,6 +96,6 @@ def test_drive_json(capsys):
     (["--mass-ratio", "x", "--amplitude", "0.01"], "--mass-ratio"),
 ])
 def test_bad_input_one_line_exit_2(argv, flag):
-    rc, out, err = run_proc(*argv, "--orbits", "0.1") if "--orbits" not in argv else run_proc(*argv)
+    rc, out, err = run(*argv, "--orbits", "0.1") if "--orbits" not in argv else run(*argv)
     assert rc == 2
     assert flag in err and err.count("\n") == 1 and "Traceback" not in err
