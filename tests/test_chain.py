@@ -118,6 +118,7 @@ def test_small_rigid_libration_frequencies(plane, expected):
 
 
 # ----------------------------------------------------------------------------- conservation
+@pytest.mark.slow
 def test_jacobi_conserved_over_20_orbits():
     run = run_chain(0.01, 0.02, beads=12, orbits=20, shape="mode", roll0=math.radians(2.0),
                     samples_per_orbit=20, rtol=1e-10, atol=1e-12)

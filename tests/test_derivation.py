@@ -99,6 +99,7 @@ def test_mathieu_form_of_eq21():
         assert float(k.subs(vals).subs(xi, x)) == pytest.approx(a_m - 2 * q_m * np.cos(2 * x), rel=1e-13)
 
 
+@pytest.mark.slow
 def test_newton_euler_equals_inertial_frame_derivation():
     for ch in (PAPER, Choices(subsatellite="displaced", deployment="stretch")):
         ne = dv.newton_euler(ch, fresh=True)
@@ -119,6 +120,7 @@ def test_cache_writer_and_reader_are_inverse(tmp_path):
     assert from_cache(CONSISTENT) is not None       # the reader still reads the committed file
 
 
+@pytest.mark.slow
 def test_cache_matches_fresh_derivation():
     for ch in CACHED_CHOICES:
         cached = from_cache(ch)

@@ -100,6 +100,7 @@ def test_weak_drag_tilt_is_the_linear_eq18_offset():
     assert abs(eq.theta_mean / ref - 1) < 1e-3
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("inclination,tol_deg", [(0.0, 1e-4), (90.0, 0.03)])
 def test_tilt_agrees_with_a_nonlinear_run_that_settles(inclination, tol_deg):
     # light subsatellite (tilt ~26 deg); extra Rayleigh damping only speeds the settling. Equatorial:
@@ -114,6 +115,7 @@ def test_tilt_agrees_with_a_nonlinear_run_that_settles(inclination, tol_deg):
     assert eq.tilt_deg < -20
 
 
+@pytest.mark.slow
 def test_roll_frequency_and_damping_agree_with_a_nonlinear_run():
     # free roll = run with a small initial roll minus the run without (same forced response)
     mu, N = 0.01, 16

@@ -210,6 +210,7 @@ def test_stored_sweeps_match_a_fresh_row():
         assert f["unstable_drag_free"][3, j] == (d.growth_rate_drag_free > 0)
 
 
+@pytest.mark.slow
 def test_drag_figures_registered_and_render():
     from matplotlib.figure import Figure
 

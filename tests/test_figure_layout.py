@@ -3,8 +3,9 @@
 A label placed in data coordinates outside the axes limits either vanishes or, when the
 book saves the figure with ``bbox_inches="tight"``, drags the saved image out to reach it
 and leaves a blank band (issue 15: the Ince-Strutt chart's stray "Omega = 1.33", the
-half-empty in-plane critical-amplitude figure). This test draws each registered figure
-with its defaults and checks, from the renderer's own text extents, that
+half-empty in-plane critical-amplitude figure). This test lays out each registered figure
+with its defaults (built once per process, tests/figure_cache.py) and checks, from the renderer's own
+text extents, that
 * no text lies outside the figure, and
 * no text placed in data coordinates lies outside its axes.
 """
@@ -13,12 +14,10 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+import figure_cache  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 
-from stsbook import figures  # noqa: E402
-
-NAMES = sorted(figures.load_all())
 SLACK = 1.0  # pixels: antialiasing of a text box that touches an edge
 
 
@@ -31,7 +30,7 @@ def misplaced_text(fig):
     """[(where, text)] of the texts of ``fig`` drawn outside the figure or outside their axes."""
     if not hasattr(fig.canvas, "get_renderer"):
         FigureCanvasAgg(fig)
-    fig.canvas.draw()
+    fig.draw_without_rendering()  # the layout and the text extents, without rasterising
     renderer = fig.canvas.get_renderer()
     texts = list(fig.texts)
     for ax in fig.axes:
@@ -64,11 +63,8 @@ def test_the_check_catches_a_label_beyond_the_axes_limits():
     plt.close(fig)
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.slow
+@pytest.mark.parametrize("name", figure_cache.params())
 def test_registered_figure_keeps_its_text_inside(name):
-    fig = figures.REGISTRY[name]()
-    try:
-        bad = misplaced_text(fig)
-    finally:
-        plt.close(fig)
+    bad = misplaced_text(figure_cache.wide(name))
     assert not bad, f"{name}: " + "; ".join(f"{t!r} {where}" for where, t in bad)

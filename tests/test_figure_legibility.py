@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import figure_cache  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.backends.backend_agg import RendererAgg  # noqa: E402
@@ -27,7 +28,6 @@ from PIL import Image  # noqa: E402
 from stsbook import figures  # noqa: E402
 from stsbook.figures import style, web  # noqa: E402
 
-NAMES = sorted(figures.load_all())
 COLUMN_PX = 688  # the Jupyter Book content column at a 1280-px window
 MIN_PX = 11.0
 
@@ -65,28 +65,26 @@ def test_the_check_sees_a_wide_figure_shrink(monkeypatch):
     assert sizes["x"] < MIN_PX
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.slow
+@pytest.mark.parametrize("name", figure_cache.params())
 def test_registered_figure_text_reads_at_11_px(name, monkeypatch):
-    fig = figures.REGISTRY[name]()
-    try:
-        width, texts = on_screen_text(fig, monkeypatch)
-        assert texts, f"{name}: no text drawn"
-        px, smallest = min(texts)
-        assert px >= MIN_PX, (f"{name}: {smallest!r} is {px:.1f} px on screen "
-                              f"(image {width} px wide in a {COLUMN_PX}-px column)")
-        to_phone = figures.REGISTRY[name].to_phone
-        if to_phone is None:
-            return
-        # the phone rendering as IPython gets it (stsbook.figures.web.mimebundle)
-        twin = to_phone(web.copy_figure(fig))
-        width, texts = on_screen_text(twin, monkeypatch, style.PHONE_COLUMN_PX, web.PHONE_DENSITY)
-        px, smallest = min(texts)
-        assert px >= MIN_PX, (f"{name} on a phone: {smallest!r} is {px:.1f} px on screen "
-                              f"(image {width} px wide in a {style.PHONE_COLUMN_PX}-px column)")
-    finally:
-        plt.close(fig)
+    fig = figure_cache.wide(name)  # built once per process, shared with the other figure tests
+    width, texts = on_screen_text(fig, monkeypatch)
+    assert texts, f"{name}: no text drawn"
+    px, smallest = min(texts)
+    assert px >= MIN_PX, (f"{name}: {smallest!r} is {px:.1f} px on screen "
+                          f"(image {width} px wide in a {COLUMN_PX}-px column)")
+    if figures.REGISTRY[name].to_phone is None:
+        return
+    # the phone rendering as IPython gets it (stsbook.figures.web.mimebundle)
+    twin = figure_cache.stacked(name)
+    width, texts = on_screen_text(twin, monkeypatch, style.PHONE_COLUMN_PX, web.PHONE_DENSITY)
+    px, smallest = min(texts)
+    assert px >= MIN_PX, (f"{name} on a phone: {smallest!r} is {px:.1f} px on screen "
+                          f"(image {width} px wide in a {style.PHONE_COLUMN_PX}-px column)")
 
 
+@pytest.mark.slow
 def test_the_chain_animation_text_reads_at_11_px(monkeypatch):
     """matplotlib's HTML animation shows its frames 1:1 (352 px wide, at the figure's 55 dpi)."""
     import math

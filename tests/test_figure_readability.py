@@ -4,18 +4,16 @@ Everything is measured on the drawn figure: the renderer's own extents of the ti
 legends and the panels (their tight boxes, labels included), at the figure's dpi (100 dpi: one
 pixel is one CSS pixel of the book's column, or of a phone's for a stacked figure).
 """
-import functools
-
 import matplotlib
 
 matplotlib.use("Agg")
 
+import figure_cache  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from stsbook import figures  # noqa: E402
-from stsbook.figures import style, web  # noqa: E402
+from stsbook.figures import style  # noqa: E402
 
 #: tallest empty band allowed between a legend row and the panel above or below it, px: a
 #: little more than what constrained layout leaves between two panels (about 8 px)
@@ -71,16 +69,10 @@ def legend_row_bands(fig):
     return rows
 
 
-@functools.lru_cache(maxsize=None)
-def _wide(name):
-    return figures.load_all()[name]()
-
-
 def _figure(name, layout):
-    """The registered figure ``name`` as the book shows it (``wide``) or as phones get it."""
-    if layout == "wide":
-        return _wide(name)
-    return figures.load_all()[name].to_phone(web.copy_figure(_wide(name)))
+    """The registered figure ``name`` as the book shows it (``wide``) or as phones get it (built
+    once per process: tests/figure_cache.py)."""
+    return figure_cache.wide(name) if layout == "wide" else figure_cache.stacked(name)
 
 
 # ------------------------------------------------------------------- symlog tick labels
@@ -94,8 +86,9 @@ def test_the_check_sees_overlapping_tick_labels():
     assert overlapping_tick_labels(fig) == [(0, "0.00", "0.01")]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("layout", ["wide", "stacked"])
-@pytest.mark.parametrize("name", ["consistent-pumping", "float32-trace"])
+@pytest.mark.parametrize("name", figure_cache.params(["consistent-pumping", "float32-trace"]))
 def test_symlog_tick_labels_do_not_overlap(name, layout):
     fig = _figure(name, layout)
     assert any(ax.get_yscale() == "symlog" for ax in fig.axes)
@@ -111,6 +104,8 @@ def test_symlog_tick_labels_of_the_pumping_explorer_frame_do_not_overlap(mass_ra
     assert overlapping_tick_labels(fig) == []
 
 
+@pytest.mark.slow
+@figure_cache.group("consistent-validation")
 def test_log_axis_minor_labels_do_not_overlap_on_a_phone():
     """A log axis spanning less than a decade labels its minor ticks (3 x 10^-3, 4 x 10^-3, ...);
     in the narrow phone panel those labels ran into each other."""
@@ -142,6 +137,8 @@ def test_a_long_legend_row_leaves_no_empty_band():
         assert above >= 0 and below >= 0, (label, above, below)  # no overlap either
 
 
+@pytest.mark.slow
+@figure_cache.group("nonlinear-roll-lock")
 def test_the_roll_lock_figure_on_a_phone_has_no_empty_band_around_its_legends():
     fig = _figure("nonlinear-roll-lock", "stacked")
     rows = legend_row_bands(fig)
@@ -154,6 +151,8 @@ def test_the_roll_lock_figure_on_a_phone_has_no_empty_band_around_its_legends():
             assert ax.bbox.height >= 0.5 * fig.bbox.width - 1
 
 
+@pytest.mark.slow
+@figure_cache.group("modes-frequency-curves")
 def test_a_one_panel_phone_figure_with_a_long_title_is_not_squashed_to_a_strip():
     """The stacked panel gets the wide panel's aspect, labels included; a title broken onto
     three lines left the axes of ``modes-frequency-curves`` about a third as tall as wide."""
@@ -181,6 +180,8 @@ def test_a_long_figure_title_with_math_fits_the_phone():
     assert " ".join(fig._suptitle.get_text().split("\n")).startswith(r"$m_s/m_t = 0.01$, $A_0")
 
 
+@pytest.mark.slow
+@figure_cache.group("tether-sine-parts")
 def test_a_title_stays_inside_the_phone_figure_when_its_y_label_is_broken():
     """Breaking the long y label of ``tether-sine-parts`` widens it and narrows the axes, which
     left the title checked against the wider axes running past the figure's right edge."""

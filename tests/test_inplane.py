@@ -215,6 +215,7 @@ def floquet_growth(omega, mu, a, law):
     return floquet_inplane(omega, mu, a, law=law).growth_rate
 
 
+@pytest.mark.slow
 def test_first_order_tongues_match_floquet():
     """Averaging (from the unforced eigen-data only) vs the 4x4 monodromy: growth and edges."""
     mu, a = 1.0, 0.01

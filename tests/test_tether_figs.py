@@ -33,6 +33,7 @@ def test_mode_slope_per_amplitude_matches_the_continuum_shape(mu):
     assert lim.inextensible_limit == pytest.approx(1.0 / lim.slope_per_amplitude)
 
 
+@pytest.mark.slow
 def test_figures_registered_and_render():
     reg = load_all()
     for name in NAMES:
@@ -53,6 +54,7 @@ def test_stored_sweep_is_complete():
         assert len(rec["env_chain_mass"]) == len(rec["env_eq19"])
 
 
+@pytest.mark.slow
 def test_animation_and_explorer():
     from stsbook.tether.chain_integration import run_chain
 

@@ -50,6 +50,7 @@ def _links_of(box):
     return found
 
 
+@pytest.mark.slow
 def test_frame_explorer_structure_and_link():
     box = base.frame_explorer(lambda p: fig_mode_shape(phases=p), [2, 3, 5], "phases", dpi=30)
     assert isinstance(box.slider, ipywidgets.SelectionSlider)
@@ -75,6 +76,7 @@ def test_outside_the_book_build_explorers_render_no_phone_frames(monkeypatch):
     assert grid.phone_frames == [] and len(grid.children) == 3 and len(grid.frames) == 4
 
 
+@pytest.mark.slow
 def test_frame_explorer_phone_frames_are_stacked_and_read_on_a_phone():
     """The phone frame set: a second stack on the same slider, hidden in Jupyter, whose frames
     show their smallest text >= 10 px in a phone's 342-px column (issue 15) and are taller than
@@ -133,6 +135,7 @@ def test_wide_frames_read_at_11_px_in_the_column():
             assert float(web.text_record(png)) * base.COLUMN_PX / im.width >= 11.0
 
 
+@pytest.mark.slow
 def test_frame_grid_explorer_nests_stacks_under_two_sliders():
     """Two sliders over a grid: an outer Stack (one inner Stack per outer value) per frame set,
     the outer slider linked to both outer stacks, the inner slider to every inner stack; the
@@ -668,6 +671,7 @@ def test_every_explorer_has_a_case():
     assert not missing, f"explorers without a budget-and-CLI case in tests/test_widgets.py: {missing}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", EXPLORERS)
 def test_explorer_redraw_budget_and_cli_parity(name, monkeypatch, capsys):
     case = globals().get(f"_case_{name.split('.')[1]}")
