@@ -123,3 +123,50 @@ def test_to_png_lives_in_web_only():
     # an encoding helper, not a figure: one home (the explorers import it from web)
     assert not hasattr(roll_figs, "to_png")
     assert web.to_png.__module__ == "stsbook.figures.web"
+
+
+# ------------------------------------------------------------------- Fig. 3 past the crossover
+
+
+def _crossover_orbits(omega, mass_ratio, amplitude_ratio, phi0=1.0):
+    r"""Orbit at which the growing Floquet part of a run from (phi0, 0) overtakes the decaying
+    part, from a DOP853 monodromy of phi'' + [4 - B0 Omega sin(Omega tau)] phi = 0 (independent
+    of stsbook): each part's largest roll over the first period, the exponential taken out,
+    P_g e^{sigma tau} = P_d e^{-sigma tau}."""
+    from scipy.integrate import solve_ivp
+
+    b = 6 * amplitude_ratio / (math.pi * (3 * mass_ratio + 1))
+    period = 2 * math.pi / omega
+
+    def run(x0, dense=False):
+        s = solve_ivp(lambda t, y: [y[1], -(4 - b * omega * math.sin(omega * t)) * y[0]],
+                      (0, period), x0, method="DOP853", rtol=1e-12, atol=1e-14, dense_output=dense)
+        return s
+
+    m = np.column_stack([run([1.0, 0.0]).y[:, -1], run([0.0, 1.0]).y[:, -1]])
+    lam, vec = np.linalg.eig(m)
+    lam, vec = lam.real, vec.real
+    g, d = (0, 1) if abs(lam[0]) > abs(lam[1]) else (1, 0)
+    sigma = math.log(abs(lam[g])) / period                     # per radian
+    c = np.linalg.solve(vec, [phi0, 0.0])
+    t = np.linspace(0, period, 2001)
+    p_g = np.max(np.abs(run(c[g] * vec[:, g], True).sol(t)[0]) * np.exp(-sigma * t))
+    p_d = np.max(np.abs(run(c[d] * vec[:, d], True).sol(t)[0]) * np.exp(sigma * t))
+    return math.log(p_d / p_g) / (2 * sigma) / (2 * math.pi)
+
+
+def test_the_independent_crossover_is_the_chapters_43_orbits():
+    assert 42 < _crossover_orbits(4.0, 0.01, 0.01) < 45      # "about 43 orbits" in the text
+
+
+@pytest.mark.parametrize("amplitudes, orbits", [((0.01, 0.2), "default"), ((0.005,), None)])
+def test_fig3_runs_past_the_crossover_of_the_growing_mode(amplitudes, orbits):
+    """The run at A0/lc = 0.01 first shrinks; a figure that stops before its growing mode
+    overtakes (at 40 orbits, say) shows a decaying roll beside a caption about divergence.
+    Each column must run to at least twice the crossover (the explorer's frames: orbits=None)."""
+    kw = {} if orbits == "default" else {"orbits": orbits}
+    fig = roll_figs.fig3_roll_divergence(amplitudes=amplitudes, **kw)
+    for j, amp in enumerate(amplitudes):
+        t, _ = _lines_xy(fig.axes[j])[0]                    # the top row: phi(t)
+        cross = _crossover_orbits(4.0, 0.01, amp)
+        assert t[-1] >= 2 * cross, (amp, t[-1], cross)

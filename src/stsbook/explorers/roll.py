@@ -70,7 +70,7 @@ def fig2_explorer(amplitudes=FIG2_AMPLITUDES, *, variant="consistent", n=150, in
         amplitudes, "A0/lc", initial=initial, dpi=dpi)
 
 
-def fig3_explorer(omega=4.0, mass_ratio=0.01, amplitudes=FIG3_AMPLITUDES, *, orbits=10.0,
+def fig3_explorer(omega=4.0, mass_ratio=0.01, amplitudes=FIG3_AMPLITUDES, *, orbits=None,
                   variant="consistent", initial=0.2, dpi=72):
     r"""Static explorer of the paper's Fig. 3 roll history at :math:`\Omega = 4` across :math:`A_0/l_c`.
 
@@ -82,8 +82,10 @@ def fig3_explorer(omega=4.0, mass_ratio=0.01, amplitudes=FIG3_AMPLITUDES, *, orb
         :math:`m_s/m_t`.
     amplitudes : sequence of float
         The frames' :math:`A_0/l_c`.
-    orbits : float
-        Length of each simulated run, in orbits.
+    orbits : float, optional
+        Length of each simulated run, in orbits; by default each frame runs well past the orbit
+        where its growing mode overtakes the decaying one (at least 10 orbits; see
+        :func:`stsbook.figures.roll_figs.fig3_roll_divergence`).
     variant : str
         Roll equation, ``"consistent"`` or ``"printed-eq23"``.
     initial : float

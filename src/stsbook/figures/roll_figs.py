@@ -17,7 +17,11 @@ from stsbook.figures import figure
 from stsbook.figures.style import new_figure
 from stsbook.roll.simulation import simulate
 
-__all__ = ["fig3_roll_divergence", "draw_roll_history"]
+__all__ = ["fig3_roll_divergence", "draw_roll_history", "CROSSOVER_SPAN"]
+
+#: a run drawn to show the growing mode take over lasts this many times the orbit at which it
+#: overtakes the decaying one (:attr:`stsbook.roll.simulation.RollSimulation.crossover_orbits`)
+CROSSOVER_SPAN = 2.5
 
 
 # --------------------------------------------------------------------------- Fig. 3
@@ -60,20 +64,51 @@ def draw_roll_history(ax, sim, *, color="C0", log=False, phi0_deg=None):
         ax.plot(sim.orbits, sim.envelope, "k--", lw=0.8, label="growing Floquet mode")
         ax.plot(sim.orbits, -sim.envelope, "k--", lw=0.8)
     ax.set_ylabel(r"$\phi$ (deg)")
-    if growing:
-        ax.legend(fontsize=7, loc="upper left")
+    if growing:  # the run starts at its largest roll and dips: "best" finds room off the trace
+        ax.legend(fontsize=7, loc="best")
     return ax
 
 
+def _run_past_crossover(omega, mass_ratio, amplitude_ratio, *, variant="consistent", shortest=10.0):
+    r"""Orbits a run needs to show its growing Floquet mode take over: :data:`CROSSOVER_SPAN`
+    times the crossover orbit, rounded up to 10 orbits, and at least ``shortest``.
+
+    From a run at rest (:math:`\phi'(0) = 0`) the roll first shrinks at small :math:`A_0/l_c`
+    (it starts almost on the decaying mode) and grows only after the crossover; a shorter run
+    looks stable.
+
+    Parameters
+    ----------
+    omega, mass_ratio, amplitude_ratio : float
+        As in :func:`stsbook.roll.simulation.simulate`.
+    variant : str
+        Roll equation (:mod:`stsbook.roll.variants`).
+    shortest : float
+        The fewest orbits returned (a stable point, or one that grows from the start).
+
+    Returns
+    -------
+    float
+        Run length in orbits.
+    """
+    cross = simulate(omega, mass_ratio, amplitude_ratio, phi0=1.0, orbits=1.0, variant=variant,
+                     samples_per_orbit=2).crossover_orbits
+    if not np.isfinite(cross):
+        return float(shortest)
+    return float(max(shortest, 10.0 * np.ceil(CROSSOVER_SPAN * cross / 10.0)))
+
+
 @figure("fig3-roll-divergence", phone="columns")
-def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orbits=(40.0, 10.0),
+def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orbits=(100.0, 10.0),
                          phi0_deg=0.02, variant="consistent", figsize=(9.0, 5.2)):
     r"""The paper's Fig. 3: roll divergence at :math:`\Omega = 4` for two amplitude ratios.
 
     Top row: :math:`\phi(t)` in degrees with the Floquet envelope :math:`\pm C e^{\sigma\tau}`
     (dashed) from :func:`stsbook.roll.simulation.simulate`. Bottom: :math:`|\phi|` on a log scale,
     where the envelope is a straight line of slope :math:`\sigma` per radian.
-    ``orbits`` is the run length, one value for all panels or one per amplitude.
+    ``orbits`` is the run length, one value for all panels or one per amplitude; the default
+    runs :math:`A_0/l_c = 0.01` past the orbit where its growing mode overtakes the decaying one
+    (about 43 orbits).
 
     Parameters
     ----------
@@ -83,8 +118,10 @@ def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orb
         :math:`m_s/m_t`.
     amplitudes : sequence of float
         :math:`A_0/l_c` of each column.
-    orbits : float or sequence of float
-        Run length in orbits, one for all columns or one per amplitude.
+    orbits : float or sequence of float, or None
+        Run length in orbits, one for all columns or one per amplitude. None (for all, or for
+        one amplitude): :data:`CROSSOVER_SPAN` times the orbit where the growing mode overtakes
+        the decaying one, rounded up to 10 orbits, and at least 10 orbits.
     phi0_deg : float
         Initial roll, degrees (initial rate zero).
     variant : {"consistent", "printed-eq23"}
@@ -99,9 +136,14 @@ def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orb
     """
     fig = new_figure(figsize)
     axes = fig.subplots(2, len(amplitudes), squeeze=False, sharex="col")
-    runs = np.broadcast_to(np.asarray(orbits, dtype=float), (len(amplitudes),))
+    runs = [orbits] * len(amplitudes) if orbits is None or np.ndim(orbits) == 0 else list(orbits)
+    if len(runs) != len(amplitudes):
+        raise ValueError(f"orbits must be one value or one per amplitude ({len(amplitudes)}), "
+                         f"got {orbits!r}")
     for j, amp in enumerate(amplitudes):
-        sim = simulate(omega, mass_ratio, amp, phi0=phi0_deg, orbits=float(runs[j]), variant=variant,
+        run = (_run_past_crossover(omega, mass_ratio, amp, variant=variant) if runs[j] is None
+               else float(runs[j]))
+        sim = simulate(omega, mass_ratio, amp, phi0=phi0_deg, orbits=run, variant=variant,
                        samples_per_orbit=200)
         fl = sim.floquet
         info = "stable" if fl.stable else f"e-folding {fl.e_folding_orbits:.3g} orbits"
