@@ -13,6 +13,7 @@ import pytest  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
+from stsbook import figures  # noqa: E402
 from stsbook.figures import style  # noqa: E402
 
 #: tallest empty band allowed between a legend row and the panel above or below it, px: a
@@ -27,9 +28,9 @@ def _drawn(fig):
     return fig.canvas.get_renderer()
 
 
-def overlapping_tick_labels(fig, axis="y"):
+def overlapping_tick_labels(fig, axis="y", gap=0.0):
     """[(axes index, label, label)] of neighbouring tick labels (major and minor) of ``fig``'s
-    ``axis`` ("x" or "y") whose boxes overlap."""
+    ``axis`` ("x" or "y") whose boxes overlap, or come closer than ``gap`` px."""
     renderer = _drawn(fig)
     bad = []
     for i, ax in enumerate(fig.axes):
@@ -43,7 +44,7 @@ def overlapping_tick_labels(fig, axis="y"):
                   and tick.label1.get_text().strip()]
         labels.sort(key=lambda item: (item[1].y0, item[1].x0) if axis == "y" else item[1].x0)
         for (a, box_a), (b, box_b) in zip(labels, labels[1:]):
-            if box_a.overlaps(box_b):
+            if box_a.padded(gap / 2).overlaps(box_b.padded(gap / 2)):
                 bad.append((i, a.get_text(), b.get_text()))
     return bad
 
@@ -69,6 +70,11 @@ def legend_row_bands(fig):
     return rows
 
 
+#: narrowest gap between neighbouring tick labels, px: about a space at 11 px; "3.975" and
+#: "4.000" 1.2 px apart read as one number
+MIN_TICK_GAP_PX = 3.0
+
+
 def _figure(name, layout):
     """The registered figure ``name`` as the book shows it (``wide``) or as phones get it (built
     once per process: tests/figure_cache.py)."""
@@ -84,6 +90,12 @@ def test_the_check_sees_overlapping_tick_labels():
     ax.plot([0, 1], [0, 1])
     ax.set_yticks([0.0, 0.01, 0.5, 1.0])
     assert overlapping_tick_labels(fig) == [(0, "0.00", "0.01")]
+    ax.set_yticks([0.0, 0.5, 1.0])
+    assert overlapping_tick_labels(fig, gap=MIN_TICK_GAP_PX) == []
+    ax.set_xlim(0, 1)
+    ax.set_xticks([0.0, 0.12, 0.24])                # "0.00" and "0.12" touch: 0.2 px apart
+    assert overlapping_tick_labels(fig, "x") == []
+    assert overlapping_tick_labels(fig, "x", gap=MIN_TICK_GAP_PX) != []
 
 
 @pytest.mark.slow
@@ -192,3 +204,32 @@ def test_a_title_stays_inside_the_phone_figure_when_its_y_label_is_broken():
     for title in titles:
         box = title.get_window_extent(renderer)
         assert fig.bbox.x0 - 1 <= box.x0 and box.x1 <= fig.bbox.x1 + 1, title.get_text()
+
+
+# ------------------------------------------------------------------- every registered figure
+
+CASES = [(name, layout) for name in figure_cache.NAMES for layout in ("wide", "stacked")
+         if layout == "wide" or figures.REGISTRY[name].to_phone is not None]
+
+
+def _cases(left_over=None):
+    """CASES as pytest parameters in their figure's xdist group; a case of ``left_over``
+    ({(name, layout): reason}) is a strict xfail."""
+    params = []
+    for name, layout in CASES:
+        marks = [figure_cache.group(name)]
+        if (name, layout) in (left_over or {}):
+            marks.append(pytest.mark.xfail(reason=left_over[(name, layout)], strict=True))
+        params.append(pytest.param(name, layout, marks=marks, id=f"{name}-{layout}"))
+    return params
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, layout", _cases())
+def test_no_tick_labels_run_together(name, layout):
+    """Neighbouring tick labels of every axis (x and y, colour bars too) stay apart, as drawn
+    (Fig. 2 (b) once read "3.9754.0004.025")."""
+    fig = _figure(name, layout)
+    bad = [*overlapping_tick_labels(fig, "x", MIN_TICK_GAP_PX),
+           *overlapping_tick_labels(fig, "y", MIN_TICK_GAP_PX)]
+    assert bad == [], bad

@@ -170,3 +170,30 @@ def test_fig3_runs_past_the_crossover_of_the_growing_mode(amplitudes, orbits):
         t, _ = _lines_xy(fig.axes[j])[0]                    # the top row: phi(t)
         cross = _crossover_orbits(4.0, 0.01, amp)
         assert t[-1] >= 2 * cross, (amp, t[-1], cross)
+
+
+# ------------------------------------------------------------------- Fig. 2 (a): every tongue seen
+
+
+@pytest.mark.parametrize("layout", ["wide", "stacked"])
+def test_fig2_overview_marks_every_tongue_it_labels(layout):
+    """Panel (a) edges the tongues n = 1, 2, 3 in black, but at A0/lc = 0.01 the tongue at
+    Omega = 2 is ~1e-6 wide (a hairline's millionth): each tongue it labels needs a mark a
+    reader sees, at Omega = 4/n, inside the axes."""
+    fig = load_all()["fig2-stability-chart"](n=30, curve_points=4, layout=layout)
+    fig.draw_without_rendering()
+    ax = fig.axes[0]
+    labelled = sorted(int(t.get_text().strip("$").split("=")[1]) for t in ax.texts
+                      if t.get_text().startswith("$n="))
+    assert labelled == [1, 2, 3]                                  # what the caption claims
+    box = ax.bbox
+    for k in labelled:
+        marks = []
+        for ln in ax.get_lines():
+            if ln.get_marker() in ("None", "", " ", None) or ln.get_markersize() < 4:
+                continue
+            for x, y in ln.get_transform().transform(np.column_stack([ln.get_xdata(), ln.get_ydata()])):
+                om = ax.transData.inverted().transform((x, y))[0]
+                if abs(om - 4 / k) < 1e-9 and box.x0 < x < box.x1 and box.y0 < y < box.y1:
+                    marks.append(ln)
+        assert marks, f"no visible mark at Omega = 4/{k}"

@@ -18,6 +18,8 @@ Registered names (``stsbook figures --list``):
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.ticker import MaxNLocator
+from matplotlib.transforms import blended_transform_factory
 
 from stsbook import validation as _v
 from stsbook.roll.chart import paper_chart, stability_chart
@@ -245,14 +247,18 @@ def _efold_mesh(ax, chart, norm_range=EFOLD_LOG_RANGE, x_transform=None):
 FIG2_PANELS = ("overview", "principal", "second")
 #: the zoom on Omega = 2 shows Omega - 2 in parts per million
 _PPM = 1e6
+#: height (axes fraction) of the triangles that mark each tongue's Omega = 4/n in panel (a)
+TONGUE_MARK_Y = 0.965
 
 
 def draw_paper_chart(ax, charts, *, panel="overview"):
     r"""One panel of the paper's Fig. 2: an e-folding map of a :class:`~stsbook.roll.chart.PaperChart`.
 
     Colour: :math:`\log_{10}` of the e-folding time in orbits over :data:`EFOLD_LOG_RANGE`
-    (white: stable); black lines: the exact tongue edges. ``"overview"`` labels each tongue
-    :math:`n`; ``"second"`` shows :math:`(\Omega - 2)` in parts per million.
+    (white: stable); black lines: the exact tongue edges. ``"overview"`` marks each tongue
+    :math:`n` with a labelled triangle at :math:`\Omega = 4/n` near the top (the tongues
+    :math:`n \ge 2` are far narrower than a line there); ``"second"`` shows
+    :math:`(\Omega - 2)` in parts per million.
 
     Parameters
     ----------
@@ -278,11 +284,14 @@ def draw_paper_chart(ax, charts, *, panel="overview"):
     mu = charts.edge_mass_ratios
     if panel == "overview":
         mesh = _efold_mesh(ax, charts.overview)
+        top = blended_transform_factory(ax.transData, ax.transAxes)
         for k, (lo, hi) in charts.edges.items():
             ax.plot(lo, mu, "k-", lw=0.7)
             ax.plot(hi, mu, "k-", lw=0.7)
-            ax.text(4.0 / k, charts.mass_ratio_range[1] * (0.97 if k % 2 else 0.91), rf"$n={k}$",
-                    ha="center", va="top", fontsize=7,
+            # most tongues are far narrower than a line here: a triangle marks where each lies
+            ax.plot([4.0 / k], [TONGUE_MARK_Y], "v", color="k", ms=6, transform=top)
+            ax.text(4.0 / k, TONGUE_MARK_Y - (0.04 if k % 2 else 0.11), rf"$n={k}$",
+                    ha="center", va="top", fontsize=7, transform=top,
                     bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
         ax.set_xlim(*charts.omega_range)
         ax.set_xlabel(r"$\Omega = \omega/\omega_c$")
@@ -295,6 +304,7 @@ def draw_paper_chart(ax, charts, *, panel="overview"):
             ax.plot(lo, mu, "k-", lw=0.8)
             ax.plot(hi, mu, "k-", lw=0.8)
         ax.set_xlim(*charts.principal_window)
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=3, steps=[1, 2, 5, 10]))  # no "3.975"
         ax.set_xlabel(r"$\Omega$")
         ax.set_title(r"(b) zoom: $\Omega \approx 4$", fontsize=10)
     else:
@@ -321,7 +331,8 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
     from :func:`stsbook.roll.chart.paper_chart` (an ``n`` x ``n`` grid per panel);
     black lines are the exact tongue edges of :func:`stsbook.roll.tongues.tongue_curves`.
     (a) the whole range, with extra columns inside the tongues so they show at their
-    true width; (b) zoom on the principal tongue at :math:`\Omega = 4`; (c) zoom on
+    true width, and a labelled triangle at each tongue's :math:`\Omega = 4/n` (most are
+    narrower than a line); (b) zoom on the principal tongue at :math:`\Omega = 4`; (c) zoom on
     the tongue at :math:`\Omega = 2`, whose width is only :math:`\sim 10^{-6}`
     (x axis in parts per million of :math:`\Omega - 2`).
 
@@ -358,7 +369,7 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
                          mass_ratio_range=mass_ratio_range, n=n, orders=orders,
                          curve_points=curve_points)
     fig = new_figure(figsize)
-    axes = fig.subplots(1, 3, width_ratios=[2.2, 1.0, 1.0])
+    axes = fig.subplots(1, 3, width_ratios=[2.0, 1.2, 1.0])  # (b): room for its tick labels
     meshes = [draw_paper_chart(ax, charts, panel=panel) for ax, panel in zip(axes, FIG2_PANELS)]
     cb = fig.colorbar(meshes[0], ax=list(axes), pad=0.01, fraction=0.03)
     cb.set_label(r"$\log_{10}$(e-folding time / orbits); white: stable", fontsize=8)
