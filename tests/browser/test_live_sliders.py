@@ -2,8 +2,10 @@
 roll explorer, chromium moves its sliders, and the numbers it shows are checked against the
 ``stsbook roll --json`` command line run separately for the same parameters.
 
-The chapter is the page of ``_toc.yml`` whose notebook creates ``RollExplorer(``; the server
-(and every kernel it started) is stopped by the fixture, and the fixture checks that it is.
+The chapter is the page of ``_toc.yml`` whose notebook creates ``RollExplorer(``; voila runs
+that cell and the chapter's cells it needs (its imports: :func:`_live_cells`), not the whole
+chapter, whose figures it would otherwise compute before sending the page. The server (and every
+kernel it started) is stopped by the fixture, and the fixture checks that it is.
 """
 from __future__ import annotations
 
@@ -46,11 +48,57 @@ def _live_chapter():
     return None
 
 
-def _as_ipynb(chapter, folder):
+def _names(source):
+    """(names a cell binds, names it reads) of a code cell, magics read as IPython runs them."""
+    import ast
+    import builtins
+
+    from IPython.core.inputtransformer2 import TransformerManager
+
+    tree = ast.parse(TransformerManager().transform_cell(source))
+    bound, read = set(), set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Name):
+            (bound if isinstance(node.ctx, (ast.Store, ast.Del)) else read).add(node.id)
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):
+            bound.update((a.asname or a.name).split(".")[0] for a in node.names)
+        elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            bound.add(node.name)
+    return bound, read - bound - set(dir(builtins)) - {"get_ipython"}
+
+
+def _live_cells(cells):
+    """The cells of a chapter that its live explorer needs, in the chapter's order: the code cell
+    that creates ``RollExplorer(``, every earlier code cell that binds a name it reads (and so
+    on, for the names those cells read), and the cells of nothing but ``%`` magics (the
+    chapter's matplotlib backend). The chapter's figures, frame explorers and checks stay out:
+    voila would run them all before it sends the page."""
+    code = [c for c in cells if c.cell_type == "code"]
+    live = [i for i, c in enumerate(code) if "RollExplorer(" in c.source]
+    if not live:
+        raise ValueError("no code cell creates RollExplorer(")
+    keep = {live[0]}
+    needed = _names(code[live[0]].source)[1]
+    for i in range(live[0] - 1, -1, -1):
+        lines = [ln.strip() for ln in code[i].source.splitlines() if ln.strip()]
+        bound, read = _names(code[i].source)
+        if bound & needed or (lines and all(ln.startswith("%") for ln in lines)):
+            keep.add(i)
+            needed = (needed - bound) | read
+    if needed:
+        raise ValueError(f"the live explorer's cell reads {sorted(needed)}, which no earlier cell binds")
+    return [c for i, c in enumerate(code) if i in keep]
+
+
+def _live_notebook(chapter, folder):
+    """The chapter's live explorer as a notebook for voila (which runs .ipynb files): the
+    chapter read as Jupyter opens it (jupytext), cut down to :func:`_live_cells`."""
     import jupytext
 
+    nb = jupytext.read(chapter, fmt="md:myst")
+    nb.cells = _live_cells(nb.cells)
     path = folder / chapter.with_suffix(".ipynb").name
-    jupytext.write(jupytext.read(chapter, fmt="md:myst"), path, fmt="ipynb")
+    jupytext.write(nb, path, fmt="ipynb")
     return path
 
 
@@ -69,8 +117,7 @@ def voila(tmp_path_factory):
         pytest.fail("no notebook of _toc.yml creates a live RollExplorer( to test", pytrace=False)
     assert VOILA.is_file(), f"voila is not installed in the venv ({VOILA})"
     home = tmp_path_factory.mktemp("voila")
-    # voila runs .ipynb files: the chapter's text source, converted as Jupyter opens it (jupytext)
-    nb = _as_ipynb(nb, home)
+    nb = _live_notebook(nb, home)
     env = dict(os.environ, JUPYTER_CONFIG_DIR=str(home / "config"), JUPYTER_RUNTIME_DIR=str(home / "run"),
                IPYTHONDIR=str(home / "ipython"), MPLCONFIGDIR=str(home / "mpl"), MPLBACKEND="Agg")
     port = free_port()
@@ -250,7 +297,8 @@ def test_live_sliders_recompute_the_floquet_numbers(voila, browser):
     ctx = browser.new_context(viewport={"width": 1280, "height": 1000}, service_workers="block")
     page = log.attach(ctx.new_page())
     try:
-        page.goto(voila.url, wait_until="load", timeout=480000)  # voila runs the whole chapter (its frame explorers too) before "load"
+        # voila runs the notebook (the chapter's imports and live cell) before "load"
+        page.goto(voila.url, wait_until="load", timeout=480000)
         page.wait_for_selector(".stsbook-roll-explorer td[data-key=trace]", timeout=240000)
         root = page.locator(".stsbook-roll-explorer")
         root.scroll_into_view_if_needed()
