@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import base64
 import contextlib
+import copy
 import functools
 import hashlib
 import html.parser
@@ -346,12 +347,15 @@ class PageLog:
         self.fulfilled = []
         #: URL -> bytes received (headers + body) of every finished http(s) request
         self.transferred = {}
+        #: requests made that have neither finished nor failed yet
+        self.pending = set()
         #: off-host URL prefix -> (content type, body) served locally instead of the network
         self.allowed_offsite = dict(allowed_offsite or {})
 
     def attach(self, page):
         page.on("console", self._console)
         page.on("pageerror", lambda e: self.page_errors.append(f"{e.name}: {e.message}"))
+        page.on("request", self.pending.add)
         page.on("response", self._response)
         page.on("requestfailed", self._failed)
         page.on("requestfinished", self._finished)
@@ -369,10 +373,12 @@ class PageLog:
             self.bad_responses.append(f"HTTP {resp.status} {resp.url}")
 
     def _failed(self, req):
+        self.pending.discard(req)
         if req.url not in self.offsite:
             self.failed_requests.append(f"{req.failure} {req.url}")
 
     def _finished(self, req):
+        self.pending.discard(req)
         if urlsplit(req.url).scheme not in ("http", "https"):
             return  # blob: and data: URLs are in memory, not transfers
         try:
@@ -380,6 +386,20 @@ class PageLog:
         except Exception:  # the page closed under us: the request is not part of the load
             return
         self.transferred[req.url] = (sizes["responseHeadersSize"] + sizes["responseBodySize"])
+
+    def snapshot(self):
+        """A copy of what was recorded so far, which the page's later events leave alone."""
+        snap = copy.copy(self)
+        vars(snap).update({k: type(v)(v) for k, v in vars(self).items() if isinstance(v, (list, dict, set))})
+        return snap
+
+    def wait_settled(self, page, timeout=10.0):
+        """Wait until every request the page made so far has finished or failed (or ``timeout``
+        seconds have passed): a condition, unlike playwright's "networkidle", which also waits
+        for half a second without a request."""
+        deadline = time.monotonic() + timeout
+        while self.pending and time.monotonic() < deadline:
+            page.wait_for_timeout(25)
 
     def transfer_bytes(self):
         """Total bytes the page received over the network (headers and bodies)."""

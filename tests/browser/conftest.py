@@ -204,14 +204,37 @@ _WIDGETS_DONE = """
 """
 
 
+def _full_page_screenshot(page, path):
+    """A screenshot of the whole page, taken through a viewport as tall as the page.
+
+    Playwright's ``full_page=True`` shrinks chromium's view to 1 x 1 px for a moment, which the
+    page sees: media queries flip (the explorers then fetch their phone frames on a desktop)
+    and resize handlers run. A window made taller is all a reader could do to see this."""
+    size = page.viewport_size
+    height = page.evaluate("document.documentElement.scrollHeight")
+    page.set_viewport_size({"width": size["width"], "height": max(height, size["height"])})
+    try:
+        page.screenshot(path=str(path), timeout=60000)
+    finally:
+        page.set_viewport_size(size)
+
+
 class BookVisits:
-    """Loads each page once per viewport, records what happened, takes its screenshot."""
+    """Loads each page once per viewport, records what happened, takes its screenshot.
+
+    The page stays open afterwards, as the visit left it, for the tests that go on to use it
+    (sliders, sidebars, the animation: :meth:`page`): one load of a page per viewport serves all
+    of its tests. Only the pages of the last page visited stay open (``-n 2 --dist loadgroup``
+    runs each page's tests together, in one xdist group); a page closed since is visited again.
+    """
 
     def __init__(self, base_url, browser):
         self.base_url = base_url
         self.browser = browser
         self.options = {"desktop": DESKTOP, "mobile": MOBILE}
         self.cache = {}
+        #: (docname, kind) -> (context, page, its PageLog, still recording) of the open visits
+        self.open = {}
         SCREENSHOT_DIR.mkdir(parents=True, exist_ok=True)
 
     def url(self, docname):
@@ -223,7 +246,23 @@ class BookVisits:
             self.cache[key] = self._visit(docname, kind)
         return self.cache[key]
 
+    def page(self, docname, kind="desktop"):
+        """(page, log) of the visit of ``docname``: loaded in a fresh context, typeset, its
+        screenshot taken; the log goes on recording what the page does next."""
+        if (docname, kind) not in self.open:
+            self.cache[(docname, kind)] = self._visit(docname, kind)
+        _, page, log = self.open[(docname, kind)]
+        return page, log
+
+    def close(self, keep=None):
+        """Close the open visits, but those of the docname ``keep``."""
+        for key in [k for k in self.open if k[0] != keep]:
+            ctx, page, _ = self.open.pop(key)
+            page.close()
+            ctx.close()
+
     def _visit(self, docname, kind):
+        self.close(keep=docname)
         log = PageLog()
         ctx = self.browser.new_context(service_workers="block", **self.options[kind])
         page = log.attach(ctx.new_page())
@@ -241,20 +280,20 @@ class BookVisits:
                 page.wait_for_function(_WIDGETS_DONE, timeout=20000)
             except Exception:
                 widgets_done = False
-            try:
-                page.wait_for_load_state("networkidle", timeout=10000)
-            except Exception:
-                pass
+            log.wait_settled(page)
             data = page.evaluate(_COLLECT)
+            log.wait_settled(page)  # the images made eager by _COLLECT, and anything else still loading
             data["transfer_bytes"] = log.transfer_bytes()
             data["largest_transfers"] = sorted(log.transferred.items(), key=lambda kv: -kv[1])[:6]
             shot = SCREENSHOT_DIR / _shot_name(docname, kind)
-            page.screenshot(path=str(shot), full_page=True, timeout=60000)
-        finally:
+            _full_page_screenshot(page, shot)
+        except BaseException:
             page.close()
             ctx.close()
+            raise
+        self.open[(docname, kind)] = (ctx, page, log)
         data.update(docname=docname, kind=kind, status=status, mathjax_state=mathjax,
-                    widgets_done=widgets_done, screenshot=str(shot), log=log,
+                    widgets_done=widgets_done, screenshot=str(shot), log=log.snapshot(),
                     seconds=time.monotonic() - t0, url=self.url(docname))
         self._summarise(data, shot.with_suffix(".json"))
         return data
@@ -280,4 +319,6 @@ class BookVisits:
 
 @pytest.fixture(scope="session")
 def visits(book_url, browser):
-    return BookVisits(book_url, browser)
+    v = BookVisits(book_url, browser)
+    yield v
+    v.close()

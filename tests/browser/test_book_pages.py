@@ -308,38 +308,52 @@ _SHOWN = """el => { if (!el) return false; const r = el.getBoundingClientRect(),
 _NAV_PAGE = "book/numerical_results"  # a chapter with sections, so both sidebars have content
 
 
+#: the themes animate the drawer and the collapse: a toggle has acted once its sidebar changed
+#: and no animation or transition is running any more
+_SETTLED = """([sel, want]) => Array.from(document.querySelectorAll(sel)).some(%s) === want
+  && document.getAnimations().every(a => a.playState !== 'running')""" % _SHOWN
+
+
 @pytest.mark.xdist_group(_NAV_PAGE)
 @pytest.mark.parametrize("width", [390, 1280])
 @pytest.mark.parametrize("which", ["primary", "secondary"])
-def test_sidebar_toggle_opens_and_closes(which, width, book_url, browser):
-    """The visible toggle opens its sidebar (a drawer on narrow screens) and closes it again."""
-    ctx = browser.new_context(viewport={"width": width, "height": 900}, service_workers="block")
-    page = ctx.new_page()
-    try:
-        page.goto(f"{book_url}/{_NAV_PAGE}.html", wait_until="load")
-        toggles = [b for b in page.query_selector_all(f".{which}-toggle") if b.is_visible()]
-        assert len(toggles) == 1, f"{len(toggles)} visible {which} toggles at {width} px"
-        button = toggles[0]
-        sidebar = f"#pst-{which}-sidebar"
-        link = f"{sidebar} a[href], #pst-{which}-sidebar-modal a[href]"
-        shown = lambda: page.evaluate(f"""() => Array.from(document.querySelectorAll('{link}'))
-            .some({_SHOWN})""")
-        was = shown()
-        assert was == (width >= {"primary": 992, "secondary": 1200}[which]), (
-            f"the {which} sidebar is {'shown' if was else 'hidden'} on load at {width} px")
+def test_sidebar_toggle_opens_and_closes(which, width, visits):
+    """The visible toggle opens its sidebar (a drawer on narrow screens) and closes it again.
+
+    On the page's visit (the phone's at 390 px): each test leaves the sidebar as it found it."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    page, _ = visits.page(_NAV_PAGE, {390: "mobile", 1280: "desktop"}[width])
+    assert page.viewport_size["width"] == width
+    toggles = [b for b in page.query_selector_all(f".{which}-toggle") if b.is_visible()]
+    assert len(toggles) == 1, f"{len(toggles)} visible {which} toggles at {width} px"
+    button = toggles[0]
+    sidebar = f"#pst-{which}-sidebar"
+    link = f"{sidebar} a[href], #pst-{which}-sidebar-modal a[href]"
+    shown = lambda: page.evaluate(f"""() => Array.from(document.querySelectorAll('{link}'))
+        .some({_SHOWN})""")
+
+    def settle(want, what):
+        try:
+            page.wait_for_function(_SETTLED, arg=[link, want], timeout=5000)
+        except PlaywrightTimeout:
+            pytest.fail(f"{what}: the {which} sidebar at {width} px is still "
+                        f"{'hidden' if want else 'shown'} after 5 s")
+
+    was = shown()
+    assert was == (width >= {"primary": 992, "secondary": 1200}[which]), (
+        f"the {which} sidebar is {'shown' if was else 'hidden'} on load at {width} px")
+    button.click()
+    settle(not was, f"clicking the {which} toggle changed nothing")
+    assert shown() != was, f"clicking the {which} toggle at {width} px changed nothing"
+    assert button.get_attribute("aria-expanded") == ("false" if was else "true")
+    if was:  # wide: the same button brings it back
         button.click()
-        page.wait_for_timeout(600)  # the themes animate the drawer and the collapse
-        assert shown() != was, f"clicking the {which} toggle at {width} px changed nothing"
-        assert button.get_attribute("aria-expanded") == ("false" if was else "true")
-        if was:  # wide: the same button brings it back
-            button.click()
-        else:    # a drawer: closed by a click beside it, as on a phone
-            page.mouse.click(width - 5 if which == "primary" else 5, 450)
-        page.wait_for_timeout(600)
-        assert shown() == was, f"the {which} sidebar did not close/reopen at {width} px"
-        assert button.get_attribute("aria-expanded") == ("true" if was else "false")
-    finally:
-        ctx.close()
+    else:    # a drawer: closed by a click beside it, as on a phone
+        page.mouse.click(width - 5 if which == "primary" else 5, 450)
+    settle(was, f"the {which} sidebar did not close/reopen")
+    assert shown() == was, f"the {which} sidebar did not close/reopen at {width} px"
+    assert button.get_attribute("aria-expanded") == ("true" if was else "false")
 
 
 # ----------------------------------------------------------------------------- animation
@@ -357,17 +371,11 @@ _ANIMATION_PARTS = """() => Array.from(document.querySelectorAll('.animation')).
 
 
 @pytest.mark.xdist_group(_ANIMATION_PAGE)
-def test_the_animation_and_its_buttons_fit_a_390px_phone(book_url, browser):
+def test_the_animation_and_its_buttons_fit_a_390px_phone(visits):
     """matplotlib's HTML animation (its frame, slider, nine buttons and repetition mode) fits the
     phone's column: no part reaches past its output box, which would then scroll sideways."""
-    ctx = browser.new_context(viewport={"width": 390, "height": 844}, is_mobile=True,
-                              has_touch=True, service_workers="block")
-    page = ctx.new_page()
-    try:
-        page.goto(f"{book_url}/{_ANIMATION_PAGE}.html", wait_until="load")
-        animations = page.evaluate(_ANIMATION_PARTS)
-    finally:
-        ctx.close()
+    page, _ = visits.page(_ANIMATION_PAGE, "mobile")
+    animations = page.evaluate(_ANIMATION_PARTS)
     assert animations, f"no matplotlib animation on {_ANIMATION_PAGE}"
     for a in animations:
         assert a["parts"] >= 12, a  # frame, slider, 9 buttons, 3 labels

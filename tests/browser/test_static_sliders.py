@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from browserkit import HTML_DIR, PageLog, frame_explorers, html_path, static_sliders, toc_docnames
+from browserkit import HTML_DIR, frame_explorers, html_path, static_sliders, toc_docnames
 
 PAGES = toc_docnames()
 
@@ -53,14 +53,16 @@ _VIEW_RENDERED = """id => Array.from(document.querySelectorAll(
     s.previousElementSibling.querySelector('.jupyter-widgets'))"""
 
 
-def _open(page, book_url, e):
-    page.goto(f"{book_url}/{e.docname}.html", wait_until="load")
+def _open(visits, e, kind="desktop"):
+    """The page of the explorer from its visit (:meth:`BookVisits.page`: loaded once per page and
+    viewport for all of its tests), its log, and the explorer's slider and stack."""
+    page, log = visits.page(e.docname, kind)
     page.wait_for_function(_VIEW_RENDERED, arg=e.root_id, timeout=20000)
     slider = page.locator(f'[data-widget-model="{e.slider_id}"]')
     stack = page.locator(f'[data-widget-model="{e.stack_id}"]')
     assert slider.count() == 1, f"{e.test_id}: slider {e.slider_id} drawn {slider.count()} times"
     assert stack.count() == 1, f"{e.test_id}: stack {e.stack_id} drawn {stack.count()} times"
-    return slider, stack
+    return page, log, slider, stack
 
 
 def _expect_frame(page, e, slider, stack, i, how, frames=None):
@@ -104,44 +106,39 @@ def test_the_book_has_kernel_free_explorers():
 
 
 @pytest.mark.parametrize("explorer", EXPLORERS)
-def test_static_slider_shows_the_matching_frame(explorer, book_url, desktop_context):
+def test_static_slider_shows_the_matching_frame(explorer, visits):
     assert explorer is not None, "no kernel-free explorer (slider jslinked to a Stack) in the built book"
     e = explorer
     n = len(e.frame_sha256)
     assert n >= 2 and len(e.labels) == n, f"{e.test_id}: {len(e.labels)} slider labels for {n} frames"
     assert len(set(e.frame_sha256)) == n, f"{e.test_id}: some pre-rendered frames are identical"
-    log = PageLog()
-    page = log.attach(desktop_context.new_page())
-    try:
-        slider, stack = _open(page, book_url, e)
-        handle = slider.locator('input[type="range"]')
-        slider.scroll_into_view_if_needed()
-        errors_at_load = len(log.page_errors)  # errors of the page load are test_book_pages' business
+    page, log, slider, stack = _open(visits, e)
+    errors_at_load = len(log.page_errors)  # errors of the page load are test_book_pages' business
+    handle = slider.locator('input[type="range"]')
+    slider.scroll_into_view_if_needed()
 
-        def expect(i, how):
-            _expect_frame(page, e, slider, stack, i, how)
+    def expect(i, how):
+        _expect_frame(page, e, slider, stack, i, how)
 
-        expect(e.initial_index, "loading the page")
-        handle.focus()
-        page.keyboard.press("Home")
-        expect(0, "Home")
-        for i in range(1, n):
-            page.keyboard.press("ArrowRight")
-            expect(i, f"{i} x ArrowRight")
-        page.keyboard.press("Home")
-        expect(0, "Home")
-        # and with the mouse: drag the thumb from the left end past the right end of the track
-        box = handle.bounding_box()
-        y = box["y"] + box["height"] / 2
-        page.mouse.move(box["x"] + 4, y)
-        page.mouse.down()
-        page.mouse.move(box["x"] + box["width"] + 20, y, steps=12)
-        page.mouse.up()
-        expect(n - 1, "dragging the handle to the right end")
-        if e.phone_stack_id:
-            _expect_hidden_set(page, e, e.phone_stack_id, "sliding at 1280 px")
-    finally:
-        page.close()
+    expect(e.initial_index, "loading the page")
+    handle.focus()
+    page.keyboard.press("Home")
+    expect(0, "Home")
+    for i in range(1, n):
+        page.keyboard.press("ArrowRight")
+        expect(i, f"{i} x ArrowRight")
+    page.keyboard.press("Home")
+    expect(0, "Home")
+    # and with the mouse: drag the thumb from the left end past the right end of the track
+    box = handle.bounding_box()
+    y = box["y"] + box["height"] / 2
+    page.mouse.move(box["x"] + 4, y)
+    page.mouse.down()
+    page.mouse.move(box["x"] + box["width"] + 20, y, steps=12)
+    page.mouse.up()
+    expect(n - 1, "dragging the handle to the right end")
+    if e.phone_stack_id:
+        _expect_hidden_set(page, e, e.phone_stack_id, "sliding at 1280 px")
     new = log.page_errors[errors_at_load:]
     assert not new, f"{e.test_id}: page errors while sliding: {new}"
     assert not log.offsite, f"{e.test_id}: requests to other hosts: {log.offsite}"
@@ -159,7 +156,7 @@ def test_explorers_have_phone_frames():
 
 
 @pytest.mark.parametrize("explorer", PHONE_EXPLORERS)
-def test_phone_slider_shows_the_matching_phone_frame(explorer, book_url, mobile_context):
+def test_phone_slider_shows_the_matching_phone_frame(explorer, visits):
     """At 390 px the phone frame set is shown and moved by the slider (keyboard and touch drag),
     while the wide set shows and fetches nothing."""
     assert explorer is not None, "no kernel-free explorer with a phone frame set in the built book"
@@ -167,31 +164,26 @@ def test_phone_slider_shows_the_matching_phone_frame(explorer, book_url, mobile_
     n = len(e.frame_sha256)
     assert len(e.phone_frame_sha256) == n, f"{e.test_id}: {len(e.phone_frame_sha256)} phone frames for {n}"
     assert set(e.phone_frame_sha256).isdisjoint(e.frame_sha256), f"{e.test_id}: phone frames are wide ones"
-    log = PageLog()
-    page = log.attach(mobile_context.new_page())
-    try:
-        slider, _ = _open(page, book_url, e)
-        phone = page.locator(f'[data-widget-model="{e.phone_stack_id}"]')
-        handle = slider.locator('input[type="range"]')
-        slider.scroll_into_view_if_needed()
-        errors_at_load = len(log.page_errors)
+    page, log, slider, _ = _open(visits, e, "mobile")
+    phone = page.locator(f'[data-widget-model="{e.phone_stack_id}"]')
+    handle = slider.locator('input[type="range"]')
+    slider.scroll_into_view_if_needed()
+    errors_at_load = len(log.page_errors)
 
-        def expect(i, how):
-            _expect_frame(page, e, slider, phone, i, how, frames=e.phone_frame_sha256)
+    def expect(i, how):
+        _expect_frame(page, e, slider, phone, i, how, frames=e.phone_frame_sha256)
 
-        expect(e.initial_index, "loading the page")
-        handle.focus()
-        page.keyboard.press("Home")
-        expect(0, "Home")
-        for i in range(1, n):
-            page.keyboard.press("ArrowRight")
-            expect(i, f"{i} x ArrowRight")
-        box = handle.bounding_box()
-        page.touchscreen.tap(box["x"] + 2, box["y"] + box["height"] / 2)
-        expect(0, "a tap at the left end of the track")
-        _expect_hidden_set(page, e, e.stack_id, "sliding at 390 px")
-    finally:
-        page.close()
+    expect(e.initial_index, "loading the page")
+    handle.focus()
+    page.keyboard.press("Home")
+    expect(0, "Home")
+    for i in range(1, n):
+        page.keyboard.press("ArrowRight")
+        expect(i, f"{i} x ArrowRight")
+    box = handle.bounding_box()
+    page.touchscreen.tap(box["x"] + 2, box["y"] + box["height"] / 2)
+    expect(0, "a tap at the left end of the track")
+    _expect_hidden_set(page, e, e.stack_id, "sliding at 390 px")
     new = log.page_errors[errors_at_load:]
     assert not new, f"{e.test_id}: page errors while sliding: {new}"
 
@@ -209,24 +201,27 @@ def test_no_dead_sliders_in_the_static_html(docname, built_book):
 
 
 @pytest.mark.parametrize("explorer", EXPLORERS)
-def test_readout_cannot_desynchronise_from_the_frame(explorer, book_url, desktop_context):
-    """Typing at, pasting into or editing the readout must not leave another frame showing."""
+def test_readout_cannot_desynchronise_from_the_frame(explorer, visits):
+    """Typing at, pasting into or editing the readout must not leave another frame showing.
+
+    The page is the one the other tests of the explorer used: the slider may sit anywhere, so
+    the frame expected is the one of the position the readout shows before typing."""
     assert explorer is not None, "no kernel-free explorer (slider jslinked to a Stack) in the built book"
     e = explorer
-    page = desktop_context.new_page()
-    try:
-        slider, stack = _open(page, book_url, e)
-        readout = slider.locator("output")
-        assert readout.count() == 1, f"{e.test_id}: {readout.count()} readouts"
-        editable = readout.evaluate("el => el.isContentEditable || ['INPUT', 'TEXTAREA'].includes(el.tagName)")
-        assert not editable, f"{e.test_id}: the readout can be edited"
-        target = 0 if e.initial_index != 0 else len(e.labels) - 1
-        readout.click()
-        page.keyboard.type(e.labels[target])
-        page.keyboard.press("Enter")
-        # a script could try too: the readout shows what the slider holds, nothing else
-        readout.evaluate("(el, t) => { el.dispatchEvent(new InputEvent('beforeinput', {data: t})); }",
-                         e.labels[target])
-        _expect_frame(page, e, slider, stack, e.initial_index, "typing into the readout")
-    finally:
-        page.close()
+    page, _, slider, stack = _open(visits, e)
+    readout = slider.locator("output")
+    assert readout.count() == 1, f"{e.test_id}: {readout.count()} readouts"
+    editable = readout.evaluate("el => el.isContentEditable || ['INPUT', 'TEXTAREA'].includes(el.tagName)")
+    assert not editable, f"{e.test_id}: the readout can be edited"
+    shown = readout.text_content().strip()
+    assert shown in e.labels, f"{e.test_id}: the readout shows {shown!r}, none of the labels {e.labels}"
+    at = e.labels.index(shown)
+    target = 0 if at != 0 else len(e.labels) - 1
+    slider.scroll_into_view_if_needed()
+    readout.click()
+    page.keyboard.type(e.labels[target])
+    page.keyboard.press("Enter")
+    # a script could try too: the readout shows what the slider holds, nothing else
+    readout.evaluate("(el, t) => { el.dispatchEvent(new InputEvent('beforeinput', {data: t})); }",
+                     e.labels[target])
+    _expect_frame(page, e, slider, stack, at, "typing into the readout")
