@@ -282,11 +282,13 @@ class BookVisits:
                 widgets_done = False
             log.wait_settled(page)
             data = page.evaluate(_COLLECT)
-            log.wait_settled(page)  # the images made eager by _COLLECT, and anything else still loading
-            data["transfer_bytes"] = log.transfer_bytes()
-            data["largest_transfers"] = sorted(log.transferred.items(), key=lambda kv: -kv[1])[:6]
             shot = SCREENSHOT_DIR / _shot_name(docname, kind)
             _full_page_screenshot(page, shot)
+            # the images made eager by _COLLECT, and whatever the page started while it was
+            # collected and photographed (the old wait: playwright's 0.5 s without a request)
+            log.wait_settled(page)
+            data["transfer_bytes"] = log.transfer_bytes()
+            data["largest_transfers"] = sorted(log.transferred.items(), key=lambda kv: -kv[1])[:6]
         except BaseException:
             page.close()
             ctx.close()

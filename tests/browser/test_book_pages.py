@@ -336,9 +336,11 @@ def test_sidebar_toggle_opens_and_closes(which, width, visits):
     def settle(want, what):
         try:
             page.wait_for_function(_SETTLED, arg=[link, want], timeout=5000)
+            return
         except PlaywrightTimeout:
-            pytest.fail(f"{what}: the {which} sidebar at {width} px is still "
-                        f"{'hidden' if want else 'shown'} after 5 s")
+            pass
+        pytest.fail(f"{what}: the {which} sidebar at {width} px is still "
+                    f"{'hidden' if want else 'shown'} after 5 s")
 
     was = shown()
     assert was == (width >= {"primary": 992, "secondary": 1200}[which]), (
