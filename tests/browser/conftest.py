@@ -48,6 +48,8 @@ def pytest_ignore_collect(collection_path, config):
 
 def pytest_collection_modifyitems(session, config, items):
     mine = [it for it in items if HERE in Path(str(it.fspath)).resolve().parents]
+    # the live test first (in its chapter's xdist group): its kernel and CLI runs take longest
+    items.sort(key=lambda it: Path(str(it.fspath)).name != "test_live_sliders.py")
     if mine and not (os.path.isfile(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
         raise pytest.UsageError(MISSING_CHROMIUM)
 

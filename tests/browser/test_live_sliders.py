@@ -228,7 +228,9 @@ def check_against_cli(state):
 
     The parameters are printed rounded, so the CLI runs at the printed values and at each
     printed value +- half a unit of its last digit; every displayed number must lie within the
-    range of those answers widened by half a unit of its own last digit.
+    range of those answers widened by half a unit of its own last digit. The range holds the
+    answer at the printed values, so when that answer alone is matched, so is the range: the
+    six other runs are made only when it is not, to decide.
     """
     t = state["table"]
     missing = [k for k in PARAMS + SCALARS + ("multipliers", "verdict") if k not in t]
@@ -236,14 +238,27 @@ def check_against_cli(state):
     variant = state["variant"] or "consistent"
     center = [parse_numbers(t[k])[0] for k in PARAMS]
     halves = [_half(t[k]) for k in PARAMS]
-    points = [tuple(center)]
+    points = []
     for i, h in enumerate(halves):
         for sgn in (-1, 1):
             p = list(center)
             p[i] += sgn * h
             points.append(tuple(p))
-    with ThreadPoolExecutor(2) as pool:
-        runs = list(pool.map(lambda p: _cli(*p, variant), points))
+    runs = [_cli(*center, variant)]
+    problems = _disagreements(t, runs)
+    if problems:
+        with ThreadPoolExecutor(2) as pool:
+            runs += list(pool.map(lambda p: _cli(*p, variant), points))
+        problems = _disagreements(t, runs)
+    assert not problems, ("the explorer disagrees with `stsbook roll --json` at " +
+                          ", ".join(f"{k}={t[k]}" for k in PARAMS) + f" ({variant}):\n  " +
+                          "\n  ".join(problems))
+    return runs[0]
+
+
+def _disagreements(t, runs):
+    """What the table ``t`` shows outside the range of the CLI's answers ``runs`` (the first at
+    the printed parameters), each number widened by half a unit of its last printed digit."""
     ref = runs[0]
     problems = []
     for key in SCALARS:
@@ -276,10 +291,7 @@ def check_against_cli(state):
     unstable_shown = "unstable" in t["verdict"].lower()
     if unstable_shown != (not ref["stable"]):
         problems.append(f"verdict {t['verdict']!r} but the CLI says stable={ref['stable']}")
-    assert not problems, ("the explorer disagrees with `stsbook roll --json` at " +
-                          ", ".join(f"{k}={t[k]}" for k in PARAMS) + f" ({variant}):\n  " +
-                          "\n  ".join(problems))
-    return ref
+    return problems
 
 
 def _readout_matches(readout, shown):
@@ -291,7 +303,13 @@ def _readout_matches(readout, shown):
 # ----------------------------------------------------------------------------- the test
 
 
-@pytest.mark.xdist_group("live-kernel")
+#: In the xdist group of its chapter's page: with ``--dist loadgroup`` the largest group starts
+#: first, and conftest.py puts this test first in it, so the kernel works while the other
+#: worker loads pages (as a group of its own, one test, it would start last).
+_LIVE = _live_chapter()
+
+
+@pytest.mark.xdist_group(_LIVE.relative_to(BOOK_DIR).with_suffix("").as_posix() if _LIVE else "live-kernel")
 def test_live_sliders_recompute_the_floquet_numbers(voila, browser):
     log = PageLog(allowed_offsite=VOILA_CDN_CSS)
     ctx = browser.new_context(viewport={"width": 1280, "height": 1000}, service_workers="block")
