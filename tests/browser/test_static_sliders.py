@@ -90,6 +90,18 @@ def _expect_frame(page, e, slider, stack, i, how, frames=None):
                 f"but the figure shown is frame {which}")
 
 
+def _walk_with_keys(page, e, handle, expect):
+    """The frame of the slider's load position, then Home and ArrowRight through every frame,
+    each checked by ``expect(i, how)``."""
+    expect(e.initial_index, "loading the page")
+    handle.focus()
+    page.keyboard.press("Home")
+    expect(0, "Home")
+    for i in range(1, len(e.frame_sha256)):
+        page.keyboard.press("ArrowRight")
+        expect(i, f"{i} x ArrowRight")
+
+
 def _expect_hidden_set(page, e, stack_id, how):
     """The frame set of the other screen width shows no image and has fetched none."""
     other = page.locator(f'[data-widget-model="{stack_id}"]')
@@ -120,13 +132,7 @@ def test_static_slider_shows_the_matching_frame(explorer, visits):
     def expect(i, how):
         _expect_frame(page, e, slider, stack, i, how)
 
-    expect(e.initial_index, "loading the page")
-    handle.focus()
-    page.keyboard.press("Home")
-    expect(0, "Home")
-    for i in range(1, n):
-        page.keyboard.press("ArrowRight")
-        expect(i, f"{i} x ArrowRight")
+    _walk_with_keys(page, e, handle, expect)
     page.keyboard.press("Home")
     expect(0, "Home")
     # and with the mouse: drag the thumb from the left end past the right end of the track
@@ -173,13 +179,7 @@ def test_phone_slider_shows_the_matching_phone_frame(explorer, visits):
     def expect(i, how):
         _expect_frame(page, e, slider, phone, i, how, frames=e.phone_frame_sha256)
 
-    expect(e.initial_index, "loading the page")
-    handle.focus()
-    page.keyboard.press("Home")
-    expect(0, "Home")
-    for i in range(1, n):
-        page.keyboard.press("ArrowRight")
-        expect(i, f"{i} x ArrowRight")
+    _walk_with_keys(page, e, handle, expect)
     box = handle.bounding_box()
     page.touchscreen.tap(box["x"] + 2, box["y"] + box["height"] / 2)
     expect(0, "a tap at the left end of the track")
