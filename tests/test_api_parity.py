@@ -58,7 +58,7 @@ def test_tongue_order_and_variant_refusals():
     with pytest.raises(ValueError, match="order must be an integer from 1 to 50"):
         tongue(1.5, 2, 0.01)
     with pytest.raises(ValueError, match="variant must be one of"):
-        floquet_roll(4, 2, 0.01, variant=np.array(["consistent"]))
+        floquet_roll(4, 2, 0.01, variant=np.array(["eq23-with-omega"]))
 
 
 def test_numbers_of_every_numeric_kind_are_accepted():

@@ -7,7 +7,7 @@ from stsbook.roll.chart import PaperChart, paper_chart, stability_chart
 from stsbook.roll.floquet import floquet_roll
 
 
-def _sample_check(chart, rng, n=25, variant="consistent"):
+def _sample_check(chart, rng, n=25, variant="eq23-with-omega"):
     worst = 0.0
     for _ in range(n):
         i = rng.integers(chart.y.size)

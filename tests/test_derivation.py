@@ -69,7 +69,7 @@ def test_derived_roll_coefficient_equals_engine_numerically():
     for _ in range(20):
         om, mu, amp = rng.uniform(0.3, 6), rng.uniform(0, 3), rng.uniform(0, 0.5)
         tau = rng.uniform(0, 20, 7)
-        want = roll.coefficient(tau, om, b0_value=roll.b0(mu, amp), variant="consistent")
+        want = roll.coefficient(tau, om, b0_value=roll.b0(mu, amp), variant="eq23-with-omega")
         np.testing.assert_allclose(p(tau, om, amp, mu, 1.0), want, rtol=1e-14, atol=1e-14)
 
 

@@ -24,8 +24,8 @@ def light():
     return linearised_drag(0.01)
 
 
-@pytest.mark.parametrize("omega,mu,amp,variant", [(4.0, 0.01, 0.01, "consistent"), (2.0, 2.0, 0.01, "consistent"),
-                                                  (4.0, 0.01, 0.2, "printed-eq23"), (3.0, 1.0, 0.05, "consistent")])
+@pytest.mark.parametrize("omega,mu,amp,variant", [(4.0, 0.01, 0.01, "eq23-with-omega"), (2.0, 2.0, 0.01, "eq23-with-omega"),
+                                                  (4.0, 0.01, 0.2, "printed-eq23"), (3.0, 1.0, 0.05, "eq23-with-omega")])
 def test_zero_density_equals_drag_free_exactly(omega, mu, amp, variant):
     free = floquet_roll(omega, mu, amp, variant=variant)
     d = floquet_roll_drag(omega, mu, amp, model=ZERO, variant=variant)
@@ -82,7 +82,7 @@ def test_chart_rows_match_point_analysis():
     # both charts speak strict JSON (stsbook.results), the grids as nested lists
     for chart in (ch, net):
         d = json.loads(json.dumps(chart.as_dict(), allow_nan=False))
-        assert np.array_equal(np.array(d["growth"]), chart.growth) and d["variant"] == "consistent"
+        assert np.array_equal(np.array(d["growth"]), chart.growth) and d["variant"] == "eq23-with-omega"
 
 
 def test_coupled_analysis_reduces_to_the_drag_free_blocks():
@@ -272,7 +272,7 @@ def test_net_growth_at_the_tongue_peak_honours_the_variant():
     ld = linearised_drag(0.01, samples=16, nodes=32)
     # independent references: bounded maximisation over Omega of the printed-Eq. 23 roll, drag-free and
     # with the damped-Mathieu exponent at each Omega (no rescaling); near Omega = 4 the printed
-    # q = 2 B0 / Omega^2 is a quarter of the consistent 2 B0 / Omega, so a chart that ignored the
+    # q = 2 B0 / Omega^2 is a quarter of 2 B0 / Omega (eq23-with-omega), so a chart that ignored the
     # variant would be far off
     def peak(growth, centre):
         res = minimize_scalar(lambda om: -growth(om), bounds=(centre - 0.05, centre + 0.05), method="bounded",
@@ -283,5 +283,5 @@ def test_net_growth_at_the_tongue_peak_honours_the_variant():
                 4.0 * math.sqrt((ld.roll_stiffness() - 0.25 * ld.roll_damping ** 2) / 4.0))
     assert net.growth_drag_free[0, 0] == pytest.approx(free, rel=1e-7)
     assert net.growth[0, 0] == pytest.approx(drag, rel=1e-7)
-    consistent = net_growth_chart([0.01], [0.2], omega=None, samples=16, nodes=32)
-    assert consistent.growth_drag_free[0, 0] > 2.0 * free
+    with_omega = net_growth_chart([0.01], [0.2], omega=None, samples=16, nodes=32)
+    assert with_omega.growth_drag_free[0, 0] > 2.0 * free

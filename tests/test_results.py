@@ -36,7 +36,7 @@ def test_roll_run_summary_of_a_known_history():
     t = np.linspace(0.0, 2.0, 20001)
     hist = SimpleNamespace(orbits=t, phi=0.5 * t ** 2)
     fl = floquet_roll(4.0, 0.01, 0.2)
-    s = roll_run_summary(4.0, 0.01, 0.2, history=hist, orbits=2.0, phi0_deg=0.0, variant="consistent", floquet=fl)
+    s = roll_run_summary(4.0, 0.01, 0.2, history=hist, orbits=2.0, phi0_deg=0.0, variant="eq23-with-omega", floquet=fl)
     assert isinstance(s, RollRunSummary)
     assert s.max_roll_deg == pytest.approx(2.0, rel=1e-15) and s.final_roll_deg == pytest.approx(2.0, rel=1e-15)
     assert s.orbits_to_1deg == pytest.approx(math.sqrt(2.0), abs=1e-8)    # linear interpolation on 1e-4 steps

@@ -37,8 +37,8 @@ def test_constant_coefficient_closed_form(omega):
 
 
 @pytest.mark.parametrize("omega,mu,amp,variant", [
-    (4.0, 2.0, 0.01, "consistent"), (4.0, 0.01, 0.2, "consistent"), (2.0, 0.05, 0.3, "consistent"),
-    (1.3, 0.0, 0.9, "consistent"), (3.1, 1.0, 0.5, "printed-eq23"), (0.6, 0.2, 0.6, "consistent")])
+    (4.0, 2.0, 0.01, "eq23-with-omega"), (4.0, 0.01, 0.2, "eq23-with-omega"), (2.0, 0.05, 0.3, "eq23-with-omega"),
+    (1.3, 0.0, 0.9, "eq23-with-omega"), (3.1, 1.0, 0.5, "printed-eq23"), (0.6, 0.2, 0.6, "eq23-with-omega")])
 def test_monodromy_matches_direct_tau_integration(omega, mu, amp, variant):
     # Independent route: integrate Z' = E(tau) Z from tau = 0 in the paper's own variables (Eq. 24).
     B = b0(mu, amp)

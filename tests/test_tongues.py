@@ -125,7 +125,7 @@ def test_peak_growth_needs_a_wave():
         peak_growth(1, 1.0, 0.0)
 
 
-@pytest.mark.parametrize("variant,mu", [("consistent", 3.0), ("printed-eq23", 2.0)])
+@pytest.mark.parametrize("variant,mu", [("eq23-with-omega", 3.0), ("printed-eq23", 2.0)])
 def test_peak_growth_finds_the_peak_of_a_narrow_tongue(variant, mu):
     """In the ~1e-7-wide Omega = 2 tongue the peak is not missed (the optimiser's tolerance is
     relative to its variable): no point of a 201-point chart (Hill's determinant, another

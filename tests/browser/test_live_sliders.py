@@ -235,7 +235,7 @@ def check_against_cli(state):
     t = state["table"]
     missing = [k for k in PARAMS + SCALARS + ("multipliers", "verdict") if k not in t]
     assert not missing, f"the explorer's table lacks {missing}: {t}"
-    variant = state["variant"] or "consistent"
+    variant = state["variant"] or "eq23-with-omega"
     center = [parse_numbers(t[k])[0] for k in PARAMS]
     halves = [_half(t[k]) for k in PARAMS]
     points = []

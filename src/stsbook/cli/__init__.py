@@ -9,7 +9,9 @@ Each subcommand lives in its own module of this package and exposes
 * a failure of the system (full disk, I/O error, out of memory) prints one line, exit code 1;
   a broken pipe (``stsbook ... | head``) exits 1 quietly;
 * Ctrl-C prints one line and exits 130;
-* no traceback ever reaches the user; numerical warnings are collected into one note line.
+* no traceback ever reaches the user; numerical warnings are collected into one note line;
+* a deprecated spelling of an option's value (``--variant consistent``) runs under its new name
+  after one note line.
 
 Modules:
 
@@ -42,7 +44,7 @@ import sys
 import warnings
 
 from stsbook.cli.arguments import UsageError
-from stsbook.cli.output import CURRENT
+from stsbook.cli.output import CURRENT, note
 
 DESCRIPTION = """\
 Roll stability of a Shuttle-tethered subsatellite with a flexible massive tether
@@ -173,6 +175,8 @@ def main(argv=None):
         args = parser.parse_args(_join_negative_values(argv))
         prog = f"stsbook {args.command}"
         CURRENT["command"] = args.command
+        for message in getattr(args, "deprecation_notes", None) or ():
+            note(message)
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             rc = int(args.func(args) or 0)

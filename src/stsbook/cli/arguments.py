@@ -1,13 +1,14 @@
 """Argument types and checks shared by the CLI subcommands: numbers, ranges, physics and model options."""
 from __future__ import annotations
 
+import argparse
 import math
 import re
 
 import numpy as np
 
 from stsbook import validation as _v
-from stsbook.roll.variants import VARIANTS
+from stsbook.roll.variants import DEPRECATED_VARIANTS, VARIANTS
 
 
 class UsageError(Exception):
@@ -137,17 +138,40 @@ def parse_orders(text, lo=1, hi=_v.ORDER_MAX):
     return orders
 
 
+class _VariantAction(argparse.Action):
+    """``--variant NAME``: a name of :data:`~stsbook.roll.variants.VARIANTS`, or a deprecated spelling
+    (:data:`~stsbook.roll.variants.DEPRECATED_VARIANTS`), stored under its new name with a note in
+    ``deprecation_notes`` (printed by :func:`stsbook.cli.main` as one ``note:`` line)."""
+
+    def __call__(self, parser, namespace, value, option_string=None):
+        if value in DEPRECATED_VARIANTS:
+            new = DEPRECATED_VARIANTS[value]
+            notes = list(getattr(namespace, "deprecation_notes", None) or [])
+            notes.append(f"{option_string} {value} is deprecated; use {option_string} {new} "
+                         f"(the same roll equation: Eq. 23 with its factor Omega)")
+            namespace.deprecation_notes = notes
+            value = new
+        elif value not in VARIANTS:
+            raise argparse.ArgumentError(self, f"invalid choice: {value!r} (choose from {', '.join(VARIANTS)})")
+        setattr(namespace, self.dest, value)
+
+
 def add_variant(parser):
-    """Add ``--variant consistent|printed-eq23``: the roll equation with the factor Omega (Eqs. 19-21) or Eq. 23 as printed.
+    """Add ``--variant eq23-with-omega|printed-eq23``: Eq. 23 with its factor Omega (Eqs. 19-21) or as printed.
+
+    The old spelling ``--variant consistent`` still works for one release: it runs as
+    ``eq23-with-omega`` and prints one ``note:`` line saying so.
 
     Parameters
     ----------
     parser : argparse.ArgumentParser
         The subcommand's parser.
     """
-    parser.add_argument("--variant", default="consistent", choices=list(VARIANTS),
-                        help="roll equation: 'consistent' (Eqs. 19-21, default) or 'printed-eq23' "
-                             "(Eq. 23 as printed, without the factor Omega)")
+    parser.add_argument("--variant", default=VARIANTS[0], action=_VariantAction,
+                        metavar="{" + ",".join(VARIANTS) + "}",
+                        help="roll equation: 'eq23-with-omega' (Eq. 23 with its factor Omega restored, as "
+                             "Eqs. 19-21 give; default) or 'printed-eq23' (Eq. 23 as printed, without the "
+                             "factor Omega); the old name 'consistent' is deprecated")
 
 
 def number(valid, check=None):
@@ -332,7 +356,7 @@ def model_options(args):
             if value is not None:
                 raise UsageError(f"{flag} needs --model consistent (Eq. 19 has no in-plane motion)")
         return "controlled", "ref4"
-    if getattr(args, "variant", "consistent") != "consistent":
+    if getattr(args, "variant", "eq23-with-omega") != "eq23-with-omega":
         raise UsageError("--variant printed-eq23 needs --model paper (the consistent theory keeps the factor Omega)")
     length = args.length or "controlled"
     if length == "constant" and args.law is not None:

@@ -71,7 +71,7 @@ def _run(args):
             note(f"{silent} of {c.trace.size} cells sit at a natural frequency of the in-plane motion, where "
                  f"the first-order theory has no periodic response and gives no verdict: NaN in the chart, "
                  f"not counted as unstable")
-        chart = Chart(c.omega, c.mass_ratio, "mass_ratio", c.amplitude_ratio, "consistent", c.trace,
+        chart = Chart(c.omega, c.mass_ratio, "mass_ratio", c.amplitude_ratio, "eq23-with-omega", c.trace,
                       c.e_folding_orbits, c.seconds)
     elif amp.size > 1:
         chart = stability_chart(om, mass_ratio=float(mu[0]), amplitude_ratio=amp, variant=args.variant,

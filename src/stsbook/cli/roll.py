@@ -43,7 +43,7 @@ def _run_consistent(args, length, law):
                         law=law)
     if args.json:
         out = r.as_dict()
-        out.update(variant="consistent", exponent_per_radian=r.growth_rate, multipliers=jsonable(r.multipliers))
+        out.update(variant="eq23-with-omega", exponent_per_radian=r.growth_rate, multipliers=jsonable(r.multipliers))
         out.update(physical_json(args.physical))
         emit_json(out)
         return 0

@@ -85,7 +85,7 @@ def _growth_rows(omega, B, rows, variant):
     return free, drag
 
 
-def drag_stability_chart(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, variant="consistent",
+def drag_stability_chart(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, variant="eq23-with-omega",
                          samples=16, nodes=32):
     r"""Fig. 2 with drag: growth per radian over (:math:`\Omega`, :math:`m_s/m_t`) at fixed :math:`A_0/l_c`.
 
@@ -103,7 +103,7 @@ def drag_stability_chart(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG
     model : DragModel
         The system and atmosphere.
     variant : str
-        Roll equation, ``"consistent"`` (Eqs. 19-21) or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` (Eqs. 19-21) or ``"printed-eq23"``.
     samples : int
         Orbital positions per orbit of each equilibrium and linearisation.
     nodes : int
@@ -122,7 +122,7 @@ def drag_stability_chart(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG
     om = np.atleast_1d(np.asarray(_v.check_omega(omega), dtype=float))
     mus = np.atleast_1d(np.asarray(_v.check_mass_ratio(mass_ratio), dtype=float))
     amp = float(_v.check_amplitude(amplitude_ratio))
-    check_variant(variant)
+    variant = check_variant(variant)
     _, rows = _drag_rows(mus, model, samples, nodes)
     free, drag = _growth_rows(om, b0(mus, amp), rows, variant)
     return DragChart(omega=om, mass_ratio=mus, amplitude_ratio=amp, variant=variant, growth=drag,
@@ -144,7 +144,7 @@ class NetGrowthChart(Result):
     growth : ndarray (n_amp, n_mu)
         With drag (the exact damped-Mathieu exponent); < 0 where drag wins.
     variant : str
-        Roll equation, ``"consistent"`` or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` or ``"printed-eq23"``.
     damping_per_radian, tilt_deg, roll_stiffness : ndarray (n_mu,)
 
     Its :meth:`~stsbook.results.Result.as_dict` holds every field, arrays as nested lists (rows:
@@ -162,7 +162,7 @@ class NetGrowthChart(Result):
     roll_stiffness: np.ndarray
 
 
-def net_growth_chart(mass_ratio, amplitude_ratio, *, omega=4.0, model=PAPER_DRAG, variant="consistent",
+def net_growth_chart(mass_ratio, amplitude_ratio, *, omega=4.0, model=PAPER_DRAG, variant="eq23-with-omega",
                      samples=16, nodes=32):
     r"""(growth - drag damping) over (:math:`m_s/m_t`, :math:`A_0/l_c`) at :math:`\Omega` or at the tongue peak.
 
@@ -180,7 +180,7 @@ def net_growth_chart(mass_ratio, amplitude_ratio, *, omega=4.0, model=PAPER_DRAG
         Fixed :math:`\Omega`, or ``None`` for the principal tongue's peak.
     model : DragModel
         The system and atmosphere.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation, Eqs. 19-21 or Eq. 23 as printed; at a fixed ``omega`` and at the tongue
         peaks (``omega=None``) alike.
     samples : int
@@ -202,7 +202,7 @@ def net_growth_chart(mass_ratio, amplitude_ratio, *, omega=4.0, model=PAPER_DRAG
 
     mus = np.atleast_1d(np.asarray(_v.check_mass_ratio(mass_ratio), dtype=float))
     amps = np.atleast_1d(np.asarray(_v.check_amplitude(amplitude_ratio), dtype=float))
-    check_variant(variant)
+    variant = check_variant(variant)
     om = None if omega is None else float(_v.check_omega(omega))
     lins, rows = _drag_rows(mus, model, samples, nodes)
     free = np.empty((amps.size, mus.size))

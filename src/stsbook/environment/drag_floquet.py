@@ -201,7 +201,7 @@ def _rational(omega):
     return fr
 
 
-def floquet_roll_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, variant="consistent",
+def floquet_roll_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, variant="eq23-with-omega",
                       method="mean", linear=None, tether="straight", pumping=None):
     r"""Floquet analysis of the roll equation with the linearised drag.
 
@@ -211,7 +211,7 @@ def floquet_roll_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, v
         :math:`\Omega`, :math:`m_s/m_t`, :math:`A_0/l_c` (Eq. 19).
     model : DragModel
         Atmosphere and system (the subsatellite mass is ``mass_ratio * model.tether_mass_kg``).
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation: Eqs. 19-21, or Eq. 23 as printed (drops the factor :math:`\Omega`).
     method : {"mean", "periodic"}
         See the module docstring.
@@ -234,9 +234,10 @@ def floquet_roll_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, v
     ------
     ValueError
         For an unknown ``method``, ``linear`` at another mass ratio, ``pumping`` outside
-        method "mean" with the consistent variant, a non-rational ``omega`` for "periodic",
+        method "mean" with the variant "eq23-with-omega", a non-rational ``omega`` for "periodic",
         or an out-of-range argument.
     """
+    variant = check_variant(variant)
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)} (got {method!r})")
     free = floquet_roll(omega, mass_ratio, amplitude_ratio, variant=variant)
@@ -247,8 +248,8 @@ def floquet_roll_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, v
     k, c = ld.roll_stiffness(), ld.roll_damping
     free_growth = float(free.growth_rate)
     if pumping is not None:
-        if method != "mean" or variant != "consistent":
-            raise ValueError("pumping needs method='mean' and variant='consistent'")
+        if method != "mean" or variant != "eq23-with-omega":
+            raise ValueError("pumping needs method='mean' and variant='eq23-with-omega'")
         pumping = float(_v.check_nonnegative(pumping, "pumping", "pump amplitude B_eff"))
     if method == "mean":
         a0, q = (float(v) for v in mathieu_parameters(om, mu, amp, variant=variant))
@@ -285,7 +286,7 @@ def floquet_roll_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, v
                            e_folding_orbits=1.0 / (2.0 * np.pi * growth) if grows else None, linear=ld)
 
 
-def peak_growth_with_drag(order, mass_ratio, amplitude_ratio, *, linear, variant="consistent"):
+def peak_growth_with_drag(order, mass_ratio, amplitude_ratio, *, linear, variant="eq23-with-omega"):
     r"""Fastest growth per radian in tongue ``order`` (near :math:`\Omega = 4/n`) with the linearised drag.
 
     With :math:`\kappa = (k - c^2/4)/4`, :math:`\phi = e^{-c\tau/2}\psi` and :math:`\tau' = \sqrt\kappa\,\tau`
@@ -306,7 +307,7 @@ def peak_growth_with_drag(order, mass_ratio, amplitude_ratio, *, linear, variant
         :math:`A_0/l_c`.
     linear : LinearDrag
         The linearised drag (:func:`stsbook.environment.linear_drag.linearised_drag`).
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation: Eqs. 19-21, or Eq. 23 as printed (drops the factor :math:`\Omega`).
 
     Returns
@@ -322,7 +323,7 @@ def peak_growth_with_drag(order, mass_ratio, amplitude_ratio, *, linear, variant
     """
     from stsbook.roll.tongues import peak_growth
 
-    check_variant(variant)
+    variant = check_variant(variant)
     _check_linear_at(linear, float(_v.check_mass_ratio(mass_ratio)))
     k, c = linear.roll_stiffness(), linear.roll_damping
     kappa = (k - 0.25 * c * c) / 4.0
@@ -375,7 +376,7 @@ class CoupledDragFloquet:
 
 
 def floquet_coupled_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG, law="rupp",
-                         variant="consistent"):
+                         variant="eq23-with-omega"):
     r"""Coupled length-pitch-roll Floquet analysis with the linearised drag (integer or p/r :math:`\Omega`).
 
     The drag-free matrix is :func:`stsbook.inplane.roll_coupling.matrix_with_roll` (Eqs. 17-19 with
@@ -401,7 +402,7 @@ def floquet_coupled_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG
         Tension law by name (:func:`stsbook.inplane.control.law_by_name`), for the length
         equation and the equilibrium length.
     variant : str
-        Roll equation, ``"consistent"`` (Eqs. 19-21) or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` (Eqs. 19-21) or ``"printed-eq23"``.
 
     Returns
     -------
@@ -415,6 +416,7 @@ def floquet_coupled_drag(omega, mass_ratio, amplitude_ratio, *, model=PAPER_DRAG
     RuntimeError
         If a monodromy integration fails.
     """
+    variant = check_variant(variant)
     from stsbook.inplane.control import mass_coefficients
     from stsbook.inplane.roll_coupling import matrix_with_roll
 

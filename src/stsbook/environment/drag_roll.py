@@ -37,6 +37,7 @@ from stsbook.environment.orbit_map import _check_whole_omega, orbit_map
 from stsbook.results import Result
 from stsbook.roll.equation import coefficient
 from stsbook.roll.floquet import floquet_roll
+from stsbook.roll.variants import check_variant
 
 __all__ = ["DRAG_MODELS", "DragRoll", "Fig4Drag", "equilibrium_forcing", "fig4_drag", "simulate_drag_roll"]
 
@@ -145,7 +146,7 @@ class DragRoll(Result):
 
 
 def simulate_drag_roll(omega, mass_ratio, amplitude_ratio, *, phi0_deg, drag_model="linearised",
-                       model=PAPER_DRAG, orbits=20.0, variant="consistent", u0=0.0, samples_per_orbit=200,
+                       model=PAPER_DRAG, orbits=20.0, variant="eq23-with-omega", u0=0.0, samples_per_orbit=200,
                        nodes=24, rtol=1e-10, atol=1e-12):
     r"""Integrate the roll with one of :data:`DRAG_MODELS` from :math:`\phi = \phi_0`, :math:`\phi' = 0`.
 
@@ -169,7 +170,7 @@ def simulate_drag_roll(omega, mass_ratio, amplitude_ratio, *, phi0_deg, drag_mod
     orbits : float
         Length of the run, orbits (> 0).
     variant : str
-        Roll equation, ``"consistent"`` (Eqs. 19-21) or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` (Eqs. 19-21) or ``"printed-eq23"``.
     u0 : float
         Argument of latitude at :math:`\tau = 0`, rad.
     samples_per_orbit : int
@@ -191,6 +192,7 @@ def simulate_drag_roll(omega, mass_ratio, amplitude_ratio, *, phi0_deg, drag_mod
     RuntimeError
         If the integration fails.
     """
+    variant = check_variant(variant)
     _check_model(drag_model)
     fl = floquet_roll(omega, mass_ratio, amplitude_ratio, variant=variant)
     om, mu, amp, B = fl.omega, fl.mass_ratio, fl.amplitude_ratio, fl.b0
@@ -316,7 +318,7 @@ class Fig4Drag:
 
 
 def fig4_drag(omega=4.0, mass_ratio=0.01, amplitude_ratio=0.2, *, phi0_deg=0.02, orbits=40, model=PAPER_DRAG,
-              variant="consistent", linear=None):
+              variant="eq23-with-omega", linear=None):
     """Fig. 4 (roll from ``phi0_deg`` at integer ``omega``) with and without the state-dependent drag.
 
     Parameters
@@ -334,7 +336,7 @@ def fig4_drag(omega=4.0, mass_ratio=0.01, amplitude_ratio=0.2, *, phi0_deg=0.02,
     model : DragModel
         The system and atmosphere.
     variant : str
-        Roll equation, ``"consistent"`` (Eqs. 19-21) or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` (Eqs. 19-21) or ``"printed-eq23"``.
     linear : LinearDrag, optional
         Precomputed linearised drag at ``mass_ratio``.
 
@@ -349,6 +351,7 @@ def fig4_drag(omega=4.0, mass_ratio=0.01, amplitude_ratio=0.2, *, phi0_deg=0.02,
         If ``omega`` is not a whole number, an argument is out of range, or no drag
         equilibrium exists.
     """
+    variant = check_variant(variant)
     om = _check_whole_omega(omega)
     ld = linear if linear is not None else linearised_drag(mass_ratio, model=model)
     fr = floquet_roll_drag(om, mass_ratio, amplitude_ratio, model=model, variant=variant, linear=ld)

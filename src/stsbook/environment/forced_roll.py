@@ -27,6 +27,7 @@ from stsbook.environment.generalized_forces import roll_forcing
 from stsbook.environment.orbit_map import orbit_map
 from stsbook.results import Result
 from stsbook.roll.floquet import floquet_roll
+from stsbook.roll.variants import check_variant
 
 __all__ = [
     "NORMALISATIONS",
@@ -478,6 +479,7 @@ def roll_run_summary(omega, mass_ratio, amplitude_ratio, *, history, orbits, phi
         Peak, final roll and time to 1 degree of ``history``, with the run's inputs and the
         forcing's and drag's numbers when they act.
     """
+    variant = check_variant(variant)
     phi = np.asarray(history.phi, dtype=float)
     extra = {}
     if forcing is not None:

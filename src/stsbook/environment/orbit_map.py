@@ -27,6 +27,7 @@ from scipy.integrate import solve_ivp
 from stsbook import validation as _v
 from stsbook.roll.equation import coefficient
 from stsbook.roll.floquet import floquet_roll
+from stsbook.roll.variants import check_variant
 
 __all__ = ["OrbitMap", "orbit_map"]
 
@@ -176,7 +177,7 @@ class OrbitMap:
         return np.append(t, float(n)), np.concatenate(phis)
 
 
-def orbit_map(omega, mass_ratio, amplitude_ratio, *, forcing, variant="consistent", samples=400,
+def orbit_map(omega, mass_ratio, amplitude_ratio, *, forcing, variant="eq23-with-omega", samples=400,
               damping=None, stiffness=None):
     """The one-orbit map of phi'' + c phi' + (p(tau) + dk) phi = f(tau) for integer ``omega`` (see module doc).
 
@@ -195,7 +196,7 @@ def orbit_map(omega, mass_ratio, amplitude_ratio, *, forcing, variant="consisten
         :math:`f(\\tau)`, 2 pi-periodic, in the unit wanted for :math:`\\phi` (e.g. a
         :class:`~stsbook.environment.generalized_forces.RollForcing`).
     variant : str
-        Roll equation, ``"consistent"`` (Eqs. 19-21) or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` (Eqs. 19-21) or ``"printed-eq23"``.
     samples : int
         Intervals of the dense one-orbit data (:attr:`OrbitMap.s`).
     damping, stiffness : callable, optional
@@ -213,6 +214,7 @@ def orbit_map(omega, mass_ratio, amplitude_ratio, *, forcing, variant="consisten
     RuntimeError
         If the one-orbit integration fails.
     """
+    variant = check_variant(variant)
     omega = _check_whole_omega(omega)
     fl = floquet_roll(omega, mass_ratio, amplitude_ratio, variant=variant)
     B = fl.b0

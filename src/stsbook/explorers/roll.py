@@ -26,7 +26,7 @@ import numpy as np
 
 from stsbook import validation as _v
 from stsbook.floquet import trace_case
-from stsbook.roll.variants import VARIANTS
+from stsbook.roll.variants import check_variant, VARIANTS
 from stsbook.explorers.base import (amplitude_slider, attach_agg, fast_png, frame_explorer, mass_ratio_slider,
                                     observe, slider_options, widgets)
 
@@ -40,7 +40,7 @@ FIG2_AMPLITUDES = (0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2)
 FIG3_AMPLITUDES = (0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3)
 
 
-def fig2_explorer(amplitudes=FIG2_AMPLITUDES, *, variant="consistent", n=150, initial=0.01, dpi=72):
+def fig2_explorer(amplitudes=FIG2_AMPLITUDES, *, variant="eq23-with-omega", n=150, initial=0.01, dpi=72):
     """Static explorer of the paper's Fig. 2 stability chart across :math:`A_0/l_c`, one frame per value.
 
     Parameters
@@ -48,7 +48,7 @@ def fig2_explorer(amplitudes=FIG2_AMPLITUDES, *, variant="consistent", n=150, in
     amplitudes : sequence of float
         The frames' :math:`A_0/l_c` (dimensionless).
     variant : str
-        Roll equation, ``"consistent"`` (Eqs. 19-21) or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` (Eqs. 19-21) or ``"printed-eq23"``.
     n : int
         Grid points per axis of each chart panel.
     initial : float
@@ -62,6 +62,7 @@ def fig2_explorer(amplitudes=FIG2_AMPLITUDES, *, variant="consistent", n=150, in
         The Fig. 2 charts under an A0/lc slider, one pre-rendered frame a value
         (:func:`~stsbook.explorers.base.frame_explorer`).
     """
+    variant = check_variant(variant)
     from stsbook.figures.stability_figs import fig2_stability_chart
 
     return frame_explorer(
@@ -71,7 +72,7 @@ def fig2_explorer(amplitudes=FIG2_AMPLITUDES, *, variant="consistent", n=150, in
 
 
 def fig3_explorer(omega=4.0, mass_ratio=0.01, amplitudes=FIG3_AMPLITUDES, *, orbits=None,
-                  variant="consistent", initial=0.2, dpi=72):
+                  variant="eq23-with-omega", initial=0.2, dpi=72):
     r"""Static explorer of the paper's Fig. 3 roll history at :math:`\Omega = 4` across :math:`A_0/l_c`.
 
     Parameters
@@ -87,7 +88,7 @@ def fig3_explorer(omega=4.0, mass_ratio=0.01, amplitudes=FIG3_AMPLITUDES, *, orb
         where its growing mode overtakes the decaying one (at least 10 orbits; see
         :func:`stsbook.figures.roll_figs.fig3_roll_divergence`).
     variant : str
-        Roll equation, ``"consistent"`` or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` or ``"printed-eq23"``.
     initial : float
         The amplitude shown first.
     dpi : int
@@ -99,6 +100,7 @@ def fig3_explorer(omega=4.0, mass_ratio=0.01, amplitudes=FIG3_AMPLITUDES, *, orb
         The Fig. 3 roll histories under an A0/lc slider, one pre-rendered frame a value
         (:func:`~stsbook.explorers.base.frame_explorer`).
     """
+    variant = check_variant(variant)
     from stsbook.figures.roll_figs import fig3_roll_divergence
 
     return frame_explorer(
@@ -109,7 +111,7 @@ def fig3_explorer(omega=4.0, mass_ratio=0.01, amplitudes=FIG3_AMPLITUDES, *, orb
 
 
 def ince_strutt_explorer(mass_ratio=0.01, amplitudes=(0.01, 0.05, 0.1, 0.2, 0.3), *,
-                         variant="consistent", initial=0.2, dpi=72):
+                         variant="eq23-with-omega", initial=0.2, dpi=72):
     r"""Static explorer of the Ince-Strutt chart with the paper's path :math:`a = 16/\Omega^2`, :math:`q = 2B_0/\Omega` across :math:`A_0/l_c`.
 
     Each frame draws the path at ``mass_ratio`` beside the reference path at
@@ -122,7 +124,7 @@ def ince_strutt_explorer(mass_ratio=0.01, amplitudes=(0.01, 0.05, 0.1, 0.2, 0.3)
     amplitudes : sequence of float
         The frames' :math:`A_0/l_c`.
     variant : str
-        Roll equation, ``"consistent"`` (:math:`q = 2B_0/\Omega`) or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` (:math:`q = 2B_0/\Omega`) or ``"printed-eq23"``.
     initial : float
         The amplitude shown first.
     dpi : int
@@ -134,6 +136,7 @@ def ince_strutt_explorer(mass_ratio=0.01, amplitudes=(0.01, 0.05, 0.1, 0.2, 0.3)
         The Ince-Strutt charts under an A0/lc slider, one pre-rendered frame a value
         (:func:`~stsbook.explorers.base.frame_explorer`).
     """
+    variant = check_variant(variant)
     from stsbook.figures.stability_figs import fig_ince_strutt
 
     return frame_explorer(
@@ -144,7 +147,7 @@ def ince_strutt_explorer(mass_ratio=0.01, amplitudes=(0.01, 0.05, 0.1, 0.2, 0.3)
 # ----------------------------------------------------------------------------- live
 
 
-def roll_numbers(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
+def roll_numbers(omega, mass_ratio, amplitude_ratio, *, variant="eq23-with-omega"):
     r"""The Floquet numbers of the roll equation at one point, as ``stsbook roll --json`` prints them.
 
     Parameters
@@ -152,7 +155,7 @@ def roll_numbers(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
     omega, mass_ratio, amplitude_ratio : float
         The point :math:`\Omega`, :math:`m_s/m_t`, :math:`A_0/l_c` of Eq. 19.
     variant : str
-        Roll equation, ``"consistent"`` or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` or ``"printed-eq23"``.
 
     Returns
     -------
@@ -160,6 +163,7 @@ def roll_numbers(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
         :meth:`stsbook.roll.floquet.RollFloquet.as_dict`: B0, Mathieu a and q, trace, multipliers,
         growth per radian, e-folding time in orbits, ...
     """
+    variant = check_variant(variant)
     from stsbook.roll.floquet import floquet_roll
 
     return floquet_roll(omega, mass_ratio, amplitude_ratio, variant=variant).as_dict()
@@ -205,7 +209,7 @@ class RollExplorer:
         The starting point: :math:`\Omega`, :math:`m_s/m_t` (at least 1e-3 on the logarithmic
         slider), :math:`A_0/l_c`.
     variant : str
-        Roll equation, ``"consistent"`` or ``"printed-eq23"``.
+        Roll equation, ``"eq23-with-omega"`` or ``"printed-eq23"``.
     window : float
         Half-width in :math:`\Omega` of the chart around the point.
     orbits : float
@@ -234,8 +238,9 @@ class RollExplorer:
         A grid size or run length out of range.
     """
 
-    def __init__(self, omega=4.0, mass_ratio=0.01, amplitude_ratio=0.01, *, variant="consistent",
+    def __init__(self, omega=4.0, mass_ratio=0.01, amplitude_ratio=0.01, *, variant="eq23-with-omega",
                  window=0.1, orbits=8.0, n=200, dpi=72):
+        variant = check_variant(variant)
         w = widgets()
         self.n = int(_v.check_grid_size(int(n) ** 2) ** 0.5 + 0.5)
         self.orbits = _v.check_positive(orbits, "orbits", "simulated run length")
@@ -388,15 +393,16 @@ class InceStruttLive:
     mass_ratio, amplitude_ratio : float
         The starting :math:`m_s/m_t` and :math:`A_0/l_c`.
     variant : str
-        Roll equation, ``"consistent"`` or ``"printed-eq23"`` (:math:`q = 2B_0/\Omega^2`).
+        Roll equation, ``"eq23-with-omega"`` or ``"printed-eq23"`` (:math:`q = 2B_0/\Omega^2`).
     q_max : float
         Right end of the chart in :math:`q`.
     dpi : int
         Resolution of the redrawn PNG.
     """
 
-    def __init__(self, mass_ratio=0.01, amplitude_ratio=0.2, *, variant="consistent", q_max=1.2,
+    def __init__(self, mass_ratio=0.01, amplitude_ratio=0.2, *, variant="eq23-with-omega", q_max=1.2,
                  dpi=72):
+        variant = check_variant(variant)
         from matplotlib.figure import Figure
 
         from stsbook.roll.mathieu import characteristic_curves
@@ -444,7 +450,7 @@ class InceStruttLive:
         marks = np.array([4.0, 2.0, 4.0 / 3.0])
         am, qm = mathieu_parameters(marks, mu, amp, variant=var)
         self._pts.set_data(qm, am)
-        self._title.set_text(f"path a = 16/Omega^2, q = {'2B0/Omega' if var == 'consistent' else '2B0/Omega^2'}:"
+        self._title.set_text(f"path a = 16/Omega^2, q = {'2B0/Omega' if var == 'eq23-with-omega' else '2B0/Omega^2'}:"
                              f" ms/mt = {mu:.3g}, A0/lc = {amp:.3g}")
         self.image.value = fast_png(self._fig, self.dpi)
         rows = "".join(f"<tr><td>Ω = {om:.4g}</td><td>a = {aa:.6g}</td><td>q = {qq:.6g}</td></tr>"

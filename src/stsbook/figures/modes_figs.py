@@ -28,6 +28,7 @@ from stsbook.figures import figure
 from stsbook.figures.style import new_figure
 from stsbook.tether.mode_chart import PLANES, modes_on_chart
 from stsbook.roll.tongues import tongue, tongue_curves
+from stsbook.roll.variants import check_variant
 
 __all__ = ["fig_modes_frequency_curves", "fig_tether_mode_shapes", "fig_modes_on_fig2",
            "fig_modes_principal_tongue", "fig_modes_critical_amplitude", "fig_modes_on_inplane_chart",
@@ -166,7 +167,7 @@ def fig_tether_mode_shapes(mass_ratios=(0.01, 2.0), count=4):
 
 # ----------------------------------------------------------------------------- roll chart
 @figure("modes-on-fig2", phone="rows")
-def fig_modes_on_fig2(amplitude_ratio=0.01, variant="consistent", omega_range=(0.75, 10.0),
+def fig_modes_on_fig2(amplitude_ratio=0.01, variant="eq23-with-omega", omega_range=(0.75, 10.0),
                       mass_ratio_range=(0.0, 3.0), n=160, orders=(1, 2, 3), count=4, curve_points=31,
                       zoom=(3.8, 4.6, 0.0, 0.5)):
     r"""The Fig. 2 chart (e-folding time over :math:`(\Omega, m_s/m_t)`, exact tongue edges)
@@ -180,7 +181,7 @@ def fig_modes_on_fig2(amplitude_ratio=0.01, variant="consistent", omega_range=(0
     ----------
     amplitude_ratio : float
         :math:`A_0/l_c` of the chart.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation of the tongues (:mod:`stsbook.roll.variants`).
     omega_range : (float, float)
         :math:`\Omega` extent of panel (a).
@@ -207,6 +208,7 @@ def fig_modes_on_fig2(amplitude_ratio=0.01, variant="consistent", omega_range=(0
     ValueError
         For an amplitude ratio out of range or an unknown ``variant``.
     """
+    variant = check_variant(variant)
     result = modes_on_chart(amplitude_ratio, variant=variant, omega_range=omega_range,
                             mass_ratio_range=mass_ratio_range, n=n, orders=orders, count=count,
                             curve_points=curve_points, zoom=zoom)
@@ -278,7 +280,7 @@ def draw_modes_on_chart(ax, result, *, panel="chart"):
 
 @figure("modes-principal-tongue", phone="rows")
 def fig_modes_principal_tongue(amplitudes=(0.01, 0.05, 0.1, 0.15, 0.2, 0.3), mass_range=(0.0, 0.4),
-                               omega_range=(3.3, 4.9), n=25, variant="consistent"):
+                               omega_range=(3.3, 4.9), n=25, variant="eq23-with-omega"):
     r"""The principal roll tongue (:math:`\Omega \approx 4`) for several :math:`A_0/l_c`, and the
     second tether mode :math:`\Omega_2(m_s/m_t)` in and out of plane.
 
@@ -296,7 +298,7 @@ def fig_modes_principal_tongue(amplitudes=(0.01, 0.05, 0.1, 0.15, 0.2, 0.3), mas
         :math:`\Omega` extent.
     n : int
         Mass ratios sampled.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation of the tongues (:mod:`stsbook.roll.variants`).
 
     Returns
@@ -304,6 +306,7 @@ def fig_modes_principal_tongue(amplitudes=(0.01, 0.05, 0.1, 0.15, 0.2, 0.3), mas
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
+    variant = check_variant(variant)
     mus = np.linspace(*mass_range, int(n))
     fig = new_figure((6.6, 4.4))
     ax = fig.subplots()
@@ -359,8 +362,8 @@ def fig_modes_critical_amplitude(mass_range=(1e-3, 3.0), n=25, marks=(0.01, 2.0)
     mus = np.geomspace(mass_range[0], mass_range[1], int(n))
     fig = new_figure((6.4, 4.0))
     ax = fig.subplots()
-    cases = (("in_plane", "consistent", "k-", "in plane, Eqs. 19-21"),
-             ("out_of_plane", "consistent", "k--", "out of plane, Eqs. 19-21"),
+    cases = (("in_plane", "eq23-with-omega", "k-", "in plane, Eqs. 19-21"),
+             ("out_of_plane", "eq23-with-omega", "k--", "out of plane, Eqs. 19-21"),
              ("in_plane", "printed-eq23", "C3-", "in plane, Eq. 23 as printed"))
     for plane, variant, style, label in cases:
         a = np.array([mt.critical_amplitude(mu, mode=2, plane=plane, variant=variant) for mu in mus])

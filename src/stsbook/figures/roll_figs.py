@@ -16,6 +16,7 @@ import numpy as np
 from stsbook.figures import figure
 from stsbook.figures.style import new_figure
 from stsbook.roll.simulation import simulate
+from stsbook.roll.variants import check_variant
 
 __all__ = ["fig3_roll_divergence", "draw_roll_history", "CROSSOVER_SPAN"]
 
@@ -69,7 +70,7 @@ def draw_roll_history(ax, sim, *, color="C0", log=False, phi0_deg=None):
     return ax
 
 
-def _run_past_crossover(omega, mass_ratio, amplitude_ratio, *, variant="consistent", shortest=10.0):
+def _run_past_crossover(omega, mass_ratio, amplitude_ratio, *, variant="eq23-with-omega", shortest=10.0):
     r"""Orbits a run needs to show its growing Floquet mode take over: :data:`CROSSOVER_SPAN`
     times the crossover orbit, rounded up to 10 orbits, and at least ``shortest``.
 
@@ -100,7 +101,7 @@ def _run_past_crossover(omega, mass_ratio, amplitude_ratio, *, variant="consiste
 
 @figure("fig3-roll-divergence", phone="columns")
 def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orbits=(100.0, 10.0),
-                         phi0_deg=0.02, variant="consistent", figsize=(9.0, 5.2)):
+                         phi0_deg=0.02, variant="eq23-with-omega", figsize=(9.0, 5.2)):
     r"""The paper's Fig. 3: roll divergence at :math:`\Omega = 4` for two amplitude ratios.
 
     Top row: :math:`\phi(t)` in degrees with the Floquet envelope :math:`\pm C e^{\sigma\tau}`
@@ -124,7 +125,7 @@ def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orb
         the decaying one, rounded up to 10 orbits, and at least 10 orbits.
     phi0_deg : float
         Initial roll, degrees (initial rate zero).
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation (:mod:`stsbook.roll.variants`).
     figsize : (float, float)
         Figure size in inches (before fitting to the column).
@@ -134,6 +135,7 @@ def fig3_roll_divergence(omega=4.0, mass_ratio=0.01, amplitudes=(0.01, 0.2), orb
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
+    variant = check_variant(variant)
     fig = new_figure(figsize)
     axes = fig.subplots(2, len(amplitudes), squeeze=False, sharex="col")
     runs = [orbits] * len(amplitudes) if orbits is None or np.ndim(orbits) == 0 else list(orbits)

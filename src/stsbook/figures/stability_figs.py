@@ -79,7 +79,7 @@ PATH_MARKS = (4.0, 2.0, 4.0 / 3.0)
 
 
 @figure("ince-strutt", phone="rows")
-def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="consistent",
+def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="eq23-with-omega",
                     zoom=True):
     r"""Ince-Strutt chart of Mathieu's equation (Eq. 22) with the paper's path.
 
@@ -97,7 +97,7 @@ def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="c
         Extent of the main panel in Mathieu's :math:`q` and :math:`a`.
     orders : int
         Highest tongue order :math:`n` shaded.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation of the path (:mod:`stsbook.roll.variants`): :math:`q = 2B_0/\Omega` or
         the printed :math:`2B_0/\Omega^2`.
     zoom : bool
@@ -113,7 +113,7 @@ def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="c
     ValueError
         For an unknown ``variant``.
     """
-    check_variant(variant)
+    variant = check_variant(variant)
     # numerics: the tongue edges of each panel, then each case's path and its marked points
     panels = [(ince_strutt_curves(q_max, orders=orders, points=121), (-1.0, a_max))]
     if zoom:
@@ -322,7 +322,7 @@ def draw_paper_chart(ax, charts, *, panel="overview"):
 
 
 @figure("fig2-stability-chart", phone="rows")
-def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range=(0.75, 4.6),
+def fig2_stability_chart(amplitude_ratio=0.01, variant="eq23-with-omega", omega_range=(0.75, 4.6),
                          mass_ratio_range=(0.0, 3.0), n=200, orders=(1, 2, 3), curve_points=31,
                          figsize=(10.0, 4.3)):
     r"""The paper's Fig. 2: roll stability over :math:`(\Omega, m_s/m_t)` at fixed :math:`A_0/l_c`.
@@ -340,7 +340,7 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
     ----------
     amplitude_ratio : float
         :math:`A_0/l_c` of every panel.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation (:mod:`stsbook.roll.variants`).
     omega_range : (float, float)
         :math:`\Omega` extent of panel (a).
@@ -365,6 +365,7 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
     ValueError
         For an amplitude ratio, a range or a grid size out of range, or an unknown ``variant``.
     """
+    variant = check_variant(variant)
     charts = paper_chart(amplitude_ratio, variant=variant, omega_range=omega_range,
                          mass_ratio_range=mass_ratio_range, n=n, orders=orders,
                          curve_points=curve_points)
@@ -381,7 +382,7 @@ def fig2_stability_chart(amplitude_ratio=0.01, variant="consistent", omega_range
 
 @figure("tongue-widths", phone="rows")
 def fig_tongue_widths(mass_ratio=2.0, amplitude_ratios=(0.01, 0.2), orders=range(1, 7),
-                      variant="consistent"):
+                      variant="eq23-with-omega"):
     r"""Width :math:`\Omega_{high} - \Omega_{low}` of the tongue near :math:`\Omega = 4/n` against n.
 
     Dots: exact edges (:func:`stsbook.roll.tongues.tongue`). Lines: the small-:math:`q`
@@ -396,7 +397,7 @@ def fig_tongue_widths(mass_ratio=2.0, amplitude_ratios=(0.01, 0.2), orders=range
         :math:`A_0/l_c`, one colour each.
     orders : iterable of int
         Tongue orders :math:`n`.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation (:mod:`stsbook.roll.variants`).
 
     Returns
@@ -404,6 +405,7 @@ def fig_tongue_widths(mass_ratio=2.0, amplitude_ratios=(0.01, 0.2), orders=range
     matplotlib.figure.Figure
         Built without pyplot (registered: fitted to the book's column).
     """
+    variant = check_variant(variant)
     fig = new_figure((6.0, 3.8))
     ax = fig.subplots()
     orders = list(orders)
@@ -427,11 +429,11 @@ def fig_tongue_widths(mass_ratio=2.0, amplitude_ratios=(0.01, 0.2), orders=range
 
 @figure("efolding-vs-mass", phone="rows")
 def fig_efolding_vs_mass(omegas=(4.0, 2.0), mass_ratios=None, amplitude_ratio=0.01,
-                         variants=("consistent", "printed-eq23")):
+                         variants=("eq23-with-omega", "printed-eq23")):
     r"""E-folding time at :math:`\Omega = 4` and :math:`\Omega = 2` against :math:`m_s/m_t`.
 
     Left axis: orbits; right axis: days on the paper's orbit (:data:`stsbook.physical.PAPER_ALTITUDE_M`).
-    Solid: the consistent roll equation; dashed: the printed Eq. 23 variant.
+    Solid: Eq. 23 with its factor Omega (``"eq23-with-omega"``); dashed: Eq. 23 as printed.
 
     Parameters
     ----------
@@ -460,7 +462,7 @@ def fig_efolding_vs_mass(omegas=(4.0, 2.0), mass_ratios=None, amplitude_ratio=0.
     mus = np.asarray(mass_ratios, dtype=float)
     fig = new_figure((9.0, 3.6))
     axes = fig.subplots(1, len(omegas), squeeze=False)[0]
-    styles = {"consistent": "-", "printed-eq23": "--"}
+    styles = {"eq23-with-omega": "-", "printed-eq23": "--"}
     for ax, om in zip(axes, omegas):
         for var in variants:
             ef = stability_chart(np.array([om]), mass_ratio=mus, amplitude_ratio=amp,

@@ -66,7 +66,7 @@ def fig_tether_amplitude_limits(mass_ratios=None, beads=40):
     ax.plot(mus, inext, "k-", lw=1.2, label="largest link slope = 1")
     ax.plot(mus, 0.3 * inext, "k:", lw=1.0, label="largest link slope = 0.3")
     ok = np.isfinite(crit)
-    ax.plot(mus[ok], crit[ok], "C3-", lw=1.6, label="Eq. 19: mode enters its tongue (consistent variant)")
+    ax.plot(mus[ok], crit[ok], "C3-", lw=1.6, label="Eq. 19: mode enters its tongue (Eq. 23 with its factor Omega)")
     ax.plot([0.01], [0.2], "C3*", ms=12, label="paper's failure case (ms/mt = 0.01, A0/lc = 0.2)")
     ax.plot([2.0], [0.01], "C0s", ms=7, label="stationkeeping (ms/mt = 2, A0/lc = 0.01)")
     ax.set_xscale("log")

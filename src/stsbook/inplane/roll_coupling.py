@@ -226,7 +226,7 @@ def nonlinear_roll_floquet(omega, mass_ratio, amplitude_ratio, *, law="ref4", se
     return _fl.analyze(Z, T)
 
 
-def matrix_with_roll(tau, omega, mass_ratio, amplitude_ratio, *, law="ref4", variant="consistent"):
+def matrix_with_roll(tau, omega, mass_ratio, amplitude_ratio, *, law="ref4", variant="eq23-with-omega"):
     r"""6x6 block matrix for the state :math:`(\epsilon, \epsilon', \theta, \theta', \phi, \phi')`.
 
     The linear roll equation (Eq. 19) decouples from pitch and length, so
@@ -247,7 +247,7 @@ def matrix_with_roll(tau, omega, mass_ratio, amplitude_ratio, *, law="ref4", var
     law : TensionLaw, {"ref4", "rupp", "none"} or four gains
         Tension control law (:func:`stsbook.inplane.control.resolve_law`; named laws take their default gains at this
         mass ratio).
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Which roll equation (:mod:`stsbook.roll.variants`).
 
     Returns
@@ -263,7 +263,7 @@ def matrix_with_roll(tau, omega, mass_ratio, amplitude_ratio, *, law="ref4", var
 
     tau = _v.check_finite(tau, "tau", "orbital angle, rad")
     omega, cf, law = _point_setup(omega, mass_ratio, amplitude_ratio, law)
-    check_variant(variant)
+    variant = check_variant(variant)
     out = np.zeros((6, 6))
     out[:4, :4] = system(tau, omega, cf=cf, gains=law.gains)[0][0]
     out[4, 5] = 1.0

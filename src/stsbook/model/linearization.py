@@ -128,7 +128,7 @@ def roll_coefficient(lin=None):
 
 
 def consistent_roll_coefficient():
-    r"""The roll stiffness the Floquet engine integrates (``stsbook.roll.equation``, variant ``"consistent"``).
+    r"""The roll stiffness the Floquet engine integrates (``stsbook.roll.equation``, variant ``"eq23-with-omega"``).
 
     .. math:: p(\tau) = 4 - B_0\,\Omega\sin\Omega\tau, \qquad B_0 = \frac{6(A_0/l_c)}{\pi(3m_s/m_t + 1)} .
 

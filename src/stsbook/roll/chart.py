@@ -171,7 +171,7 @@ def trace_grid(a, q, chunk_rows=None, progress=False):
     return trace, lns
 
 
-def stability_chart(omega, mass_ratio=None, amplitude_ratio=None, *, variant="consistent",
+def stability_chart(omega, mass_ratio=None, amplitude_ratio=None, *, variant="eq23-with-omega",
                     progress=False):
     r"""Stability chart over :math:`\Omega` and one of ms/mt or A0/lc.
 
@@ -183,7 +183,7 @@ def stability_chart(omega, mass_ratio=None, amplitude_ratio=None, *, variant="co
     omega : array_like
         Column values of :math:`\Omega` (> 0).
     mass_ratio, amplitude_ratio : float or array_like
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
     progress : bool
         Show a tqdm progress bar on stderr.
 
@@ -193,7 +193,7 @@ def stability_chart(omega, mass_ratio=None, amplitude_ratio=None, *, variant="co
     """
     t0 = time.perf_counter()
     om = np.atleast_1d(_v.check_omega(omega))
-    check_variant(variant)
+    variant = check_variant(variant)
     if mass_ratio is None or amplitude_ratio is None:
         raise ValueError("give both mass_ratio and amplitude_ratio (one array, one scalar)")
     mu = _v.check_mass_ratio(mass_ratio)
@@ -279,7 +279,7 @@ def _range(value, name, check):
     return lo, hi
 
 
-def paper_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 4.6),
+def paper_chart(amplitude_ratio, *, variant="eq23-with-omega", omega_range=(0.75, 4.6),
                 mass_ratio_range=(0.0, 3.0), n=200, orders=(1, 2, 3), curve_points=31):
     r"""The charts of the paper's Fig. 2 at fixed :math:`A_0/l_c`, with the exact tongue edges.
 
@@ -291,7 +291,7 @@ def paper_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 4.6
     ----------
     amplitude_ratio : float
         :math:`A_0/l_c` of every chart.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation (:mod:`stsbook.roll.variants`).
     omega_range : (float, float)
         :math:`\Omega` extent of the whole-range chart.
@@ -315,7 +315,7 @@ def paper_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 4.6
         ``variant``.
     """
     amp = _v.check_amplitude(amplitude_ratio)
-    check_variant(variant)
+    variant = check_variant(variant)
     omega_range = _range(omega_range, "omega_range", _v.check_omega)
     mass_ratio_range = _range(mass_ratio_range, "mass_ratio_range", _v.check_mass_ratio)
     n = _v.check_order(n, "n", 2, MAX_CHART_SIDE)

@@ -7,8 +7,8 @@ Eq. 19 without external torque reads
 .. math::  \phi'' + \left[4 - B_0\,\Omega \sin\Omega\tau\right]\phi = 0,
            \qquad B_0 = \frac{6A}{\pi(3\mu + 1)} .
 
-This is the **consistent** form (``variant="consistent"``, the default): it
-is what Eqs. 19, 20 and 21 say. Eq. 23 as printed sets
+This is Eq. 23 with its factor :math:`\Omega` restored (``variant="eq23-with-omega"``, the
+default): it is what Eqs. 19, 20 and 21 say. Eq. 23 as printed sets
 :math:`p(\tau) = 4 - B_0 \sin\Omega\tau`, dropping the factor :math:`\Omega`;
 that is kept as ``variant="printed-eq23"`` because it may be what produced
 the paper's own numbers.
@@ -69,16 +69,16 @@ def _b0(mu, amp):
         return 6.0 * np.asarray(amp) / (np.pi * (3.0 * np.asarray(mu) + 1.0)) + 0.0
 
 
-def mathieu_parameters(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
+def mathieu_parameters(omega, mass_ratio, amplitude_ratio, *, variant="eq23-with-omega"):
     r"""Mathieu parameters :math:`(a, q)` of the roll equation (Eqs. 21-22).
 
-    .. math:: a = 16/\Omega^2, \qquad q = 2B_0/\Omega \ (\text{consistent}), \quad 2B_0/\Omega^2 \ (\text{printed Eq. 23}).
+    .. math:: a = 16/\Omega^2, \qquad q = 2B_0/\Omega \ (\text{Eq. 23 with}\ \Omega), \quad 2B_0/\Omega^2 \ (\text{printed Eq. 23}).
 
     Parameters
     ----------
     omega, mass_ratio, amplitude_ratio : float or array_like
         :math:`\Omega`, :math:`m_s/m_t`, :math:`A_0/l_c` (broadcast together).
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Which roll equation (:mod:`stsbook.roll.variants`).
 
     Returns
@@ -87,7 +87,7 @@ def mathieu_parameters(omega, mass_ratio, amplitude_ratio, *, variant="consisten
         Broadcast to a common shape.
     """
     om = np.asarray(_v.check_omega(omega))
-    check_variant(variant)
+    variant = check_variant(variant)
     return _mathieu_parameters(om, b0(mass_ratio, amplitude_ratio), variant)
 
 
@@ -98,7 +98,7 @@ def _mathieu_parameters(om, B, variant):
     return a + 0.0 * q, q + 0.0 * a
 
 
-def coefficient(tau, omega, *, b0_value, variant="consistent"):
+def coefficient(tau, omega, *, b0_value, variant="eq23-with-omega"):
     r"""The periodic stiffness :math:`p(\tau)` of :math:`\phi'' + p(\tau)\phi = 0` (Eqs. 19-20).
 
     .. math:: p(\tau) = 4 - B_0\,\Omega\sin\Omega\tau \quad (\text{printed Eq. 23: } 4 - B_0\sin\Omega\tau)
@@ -111,7 +111,7 @@ def coefficient(tau, omega, *, b0_value, variant="consistent"):
         :math:`\Omega`.
     b0_value : float
         :math:`B_0` (:func:`b0`).
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
 
     Returns
     -------
@@ -120,6 +120,8 @@ def coefficient(tau, omega, *, b0_value, variant="consistent"):
     Notes
     -----
     An inner kernel, called once per step by the integrators' right-hand sides: it trusts its
-    callers (which check their inputs with :mod:`stsbook.validation`) and checks nothing itself.
+    callers (which check their inputs with :mod:`stsbook.validation`) and checks only the name of
+    the variant (:func:`~stsbook.roll.variants.check_variant`, which maps a deprecated spelling).
     """
+    variant = check_variant(variant)
     return 4.0 - pump_amplitude(b0_value, omega, variant=variant) * np.sin(omega * tau)

@@ -90,7 +90,7 @@ class RollFloquet(FloquetResult):
     omega, mass_ratio, amplitude_ratio : float
         The inputs :math:`\Omega`, :math:`m_s/m_t`, :math:`A_0/l_c`.
     variant : str
-        ``"consistent"`` (Eqs. 19-21) or ``"printed-eq23"`` (Eq. 23 as printed).
+        ``"eq23-with-omega"`` (Eqs. 19-21) or ``"printed-eq23"`` (Eq. 23 as printed).
     b0, mathieu_a, mathieu_q : float
         :math:`B_0` (Eq. 21), :math:`a = 16/\Omega^2` and :math:`q` (Eq. 22).
     trace : float
@@ -104,7 +104,7 @@ class RollFloquet(FloquetResult):
     omega: float = 0.0
     mass_ratio: float = 0.0
     amplitude_ratio: float = 0.0
-    variant: str = "consistent"
+    variant: str = "eq23-with-omega"
     b0: float = 0.0
     mathieu_a: float = 0.0
     mathieu_q: float = 0.0
@@ -215,7 +215,7 @@ def mathieu_floquet(a, q, omega):
     return Z, s, exps, sigma, efold, stable, trace, tm2, tp2
 
 
-def floquet_roll(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
+def floquet_roll(omega, mass_ratio, amplitude_ratio, *, variant="eq23-with-omega"):
     r"""Floquet analysis of the roll equation at one point of parameter space.
 
     Parameters
@@ -226,7 +226,7 @@ def floquet_roll(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
         :math:`m_s/m_t` (>= 0).
     amplitude_ratio : float
         :math:`A_0/l_c` in [0, 1).
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Which roll equation (see module docstring).
 
     Returns
@@ -245,7 +245,7 @@ def floquet_roll(omega, mass_ratio, amplitude_ratio, *, variant="consistent"):
     omega = _v.check_omega(_v.check_scalar(omega, "omega"))
     mu = _v.check_mass_ratio(_v.check_scalar(mass_ratio, "mass_ratio"))
     amp = _v.check_amplitude(_v.check_scalar(amplitude_ratio, "amplitude_ratio"))
-    check_variant(variant)
+    variant = check_variant(variant)
     return _floquet_roll(omega, mu, amp, variant)
 
 

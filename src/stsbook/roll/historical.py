@@ -46,7 +46,7 @@ def _dtype(dtype):
     raise ValueError(f"dtype must be one of {', '.join(_DTYPES)} (got {dtype!r})")
 
 
-def rk4_monodromy(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32", variant="consistent"):
+def rk4_monodromy(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32", variant="eq23-with-omega"):
     r"""Monodromy :math:`Z(T)` of Eq. 24 by fixed-step classical RK4 in a given precision.
 
     .. math:: Z' = \begin{pmatrix}0 & 1\\ -p(\tau) & 0\end{pmatrix} Z, \quad Z(0) = I, \quad
@@ -66,7 +66,7 @@ def rk4_monodromy(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32",
         Number of equal RK4 steps per period (>= 1).
     dtype : {"float32", "float64"}
         Arithmetic of every operation.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation, as in :mod:`stsbook.roll.equation`.
 
     Returns
@@ -79,7 +79,7 @@ def rk4_monodromy(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32",
     amp = _v.check_amplitude(amplitude_ratio)
     if np.ndim(amp):
         raise ValueError("amplitude_ratio must be a scalar here")
-    check_variant(variant)
+    variant = check_variant(variant)
     n = int(_v.check_positive(steps, "steps", "RK4 steps per period"))
     if n != steps or n > 10_000_000:
         raise ValueError(f"steps (RK4 steps per period) must be an integer in [1, 10000000] (got {steps!r})")
@@ -87,7 +87,7 @@ def rk4_monodromy(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32",
     om, mu = np.broadcast_arrays(om, mu)
     shape = om.shape
     omf = om.reshape(-1).astype(ft)
-    pump = b0(mu.reshape(-1), amp) * (om.reshape(-1) if variant == "consistent" else 1.0)
+    pump = b0(mu.reshape(-1), amp) * (om.reshape(-1) if variant == "eq23-with-omega" else 1.0)
     pump = pump.astype(ft)
     h = (2.0 * np.pi / om.reshape(-1)).astype(ft) / ft(n)
     half, two, four, sixth = ft(0.5), ft(2.0), ft(4.0), ft(1.0) / ft(6.0)
@@ -201,7 +201,7 @@ def _nan_to_none(x):
     return None if x != x else x
 
 
-def historical_trace(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32", variant="consistent"):
+def historical_trace(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float32", variant="eq23-with-omega"):
     r"""Run :func:`rk4_monodromy` for each step count and collect :math:`\mathrm{tr} - 2` (see :class:`HistoricalTrace`).
 
     The trace is summed in the integration's own precision (``Z11 + Z22`` in ``dtype``), and
@@ -220,7 +220,7 @@ def historical_trace(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float3
         RK4 step counts per period to try (non-empty).
     dtype : {"float32", "float64"}
         Arithmetic of the integration and of the trace.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation, as in :mod:`stsbook.roll.equation`.
 
     Returns
@@ -235,6 +235,7 @@ def historical_trace(omega, mass_ratio, amplitude_ratio, *, steps, dtype="float3
         If ``omega`` is not a scalar, ``mass_ratio`` has more than one dimension, or ``steps``
         is empty or not 1-d.
     """
+    variant = check_variant(variant)
     if np.ndim(omega):
         raise ValueError("omega must be a scalar here")
     if np.ndim(mass_ratio) > 1:

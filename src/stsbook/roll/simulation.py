@@ -17,6 +17,7 @@ from stsbook.floquet import growth_from_trace
 from stsbook.results import Result
 from stsbook.roll.equation import coefficient
 from stsbook.roll.floquet import RollFloquet, floquet_roll
+from stsbook.roll.variants import check_variant
 
 __all__ = ["RollSimulation", "simulate", "MAX_EFOLDS"]
 
@@ -77,7 +78,7 @@ class RollSimulation(Result):
 
 
 def simulate(omega, mass_ratio, amplitude_ratio, *, phi0, phidot0=0.0, orbits=10.0,
-             variant="consistent", forcing=None, samples_per_orbit=200, rtol=1e-10, atol=1e-14,
+             variant="eq23-with-omega", forcing=None, samples_per_orbit=200, rtol=1e-10, atol=1e-14,
              progress=None):
     r"""Integrate the roll equation :math:`\phi'' + p(\tau)\phi = f(\tau)` (Eq. 19) from :math:`\tau = 0`.
 
@@ -86,7 +87,7 @@ def simulate(omega, mass_ratio, amplitude_ratio, *, phi0, phidot0=0.0, orbits=10
     omega, mass_ratio, amplitude_ratio : float
         :math:`\Omega > 0`, :math:`m_s/m_t \ge 0`, :math:`A_0/l_c \in [0, 1)`, as in
         :func:`stsbook.roll.floquet.floquet_roll`.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Which roll equation (:mod:`stsbook.roll.variants`).
     phi0, phidot0 : float
         Initial roll angle and rate :math:`d\phi/d\tau` (any angular unit; the equation is linear).
@@ -119,6 +120,7 @@ def simulate(omega, mass_ratio, amplitude_ratio, *, phi0, phidot0=0.0, orbits=10
     RuntimeError
         If an integration fails.
     """
+    variant = check_variant(variant)
     fl = floquet_roll(omega, mass_ratio, amplitude_ratio, variant=variant)
     omega = fl.omega
     orbits = _v.check_positive(orbits, "orbits", "run length in orbits")

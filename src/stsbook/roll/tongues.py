@@ -127,7 +127,7 @@ def _edge_mp(n, kind, B, variant, guess, dps=40):
         return root
 
 
-def tongue(order, mass_ratio, amplitude_ratio, *, variant="consistent"):
+def tongue(order, mass_ratio, amplitude_ratio, *, variant="eq23-with-omega"):
     r"""Edges of tongue ``order`` (near :math:`\Omega = 4/n`) at given ms/mt and A0/lc.
 
     Parameters
@@ -138,7 +138,7 @@ def tongue(order, mass_ratio, amplitude_ratio, *, variant="consistent"):
         :math:`m_s/m_t \ge 0`.
     amplitude_ratio : float
         :math:`A_0/l_c \in [0, 1)`.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Which roll equation (:mod:`stsbook.roll.variants`).
 
     Returns
@@ -149,7 +149,7 @@ def tongue(order, mass_ratio, amplitude_ratio, *, variant="consistent"):
     n = _v.check_order(order)
     mu = _v.check_mass_ratio(_v.check_scalar(mass_ratio, "mass_ratio"))
     amp = _v.check_amplitude(_v.check_scalar(amplitude_ratio, "amplitude_ratio"))
-    check_variant(variant)
+    variant = check_variant(variant)
     return _tongue(n, float(_b0(mu, amp)), variant)
 
 
@@ -165,7 +165,7 @@ def _tongue(n, B, variant):
     return Tongue(n, lo, hi, width)
 
 
-def tongues(orders, mass_ratio, amplitude_ratio, *, variant="consistent"):
+def tongues(orders, mass_ratio, amplitude_ratio, *, variant="eq23-with-omega"):
     """:func:`tongue` for each order in ``orders`` (e.g. ``range(1, 7)``).
 
     Parameters
@@ -174,16 +174,17 @@ def tongues(orders, mass_ratio, amplitude_ratio, *, variant="consistent"):
         Tongue orders :math:`n` (1 to 50).
     mass_ratio, amplitude_ratio : float
         :math:`m_s/m_t \\ge 0`, :math:`A_0/l_c \\in [0, 1)`.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
 
     Returns
     -------
     list of Tongue
     """
+    variant = check_variant(variant)
     return [tongue(n, mass_ratio, amplitude_ratio, variant=variant) for n in orders]
 
 
-def tongue_curves(orders, mass_ratios, amplitude_ratio, *, variant="consistent"):
+def tongue_curves(orders, mass_ratios, amplitude_ratio, *, variant="eq23-with-omega"):
     """Tongue edges as curves over ms/mt, for drawing exact boundaries on a chart.
 
     Parameters
@@ -194,7 +195,7 @@ def tongue_curves(orders, mass_ratios, amplitude_ratio, *, variant="consistent")
         :math:`m_s/m_t` values (>= 0); :math:`B_0` is computed once per value.
     amplitude_ratio : float
         :math:`A_0/l_c`.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
 
     Returns
     -------
@@ -203,7 +204,7 @@ def tongue_curves(orders, mass_ratios, amplitude_ratio, *, variant="consistent")
     """
     mus = np.atleast_1d(_v.check_mass_ratio(mass_ratios))
     amp = _v.check_amplitude(_v.check_scalar(amplitude_ratio, "amplitude_ratio"))
-    check_variant(variant)
+    variant = check_variant(variant)
     B = [float(_b0(float(mu), amp)) for mu in mus]
     out = {}
     for n in orders:
@@ -239,7 +240,7 @@ class TonguePeak(Result):
     e_folding_orbits: float
 
 
-def peak_growth(order, mass_ratio, amplitude_ratio, *, variant="consistent"):
+def peak_growth(order, mass_ratio, amplitude_ratio, *, variant="eq23-with-omega"):
     r"""Shortest e-folding time anywhere inside tongue ``order`` (a bounded 1-D maximisation).
 
     The search runs in the tongue's own coordinate :math:`s = (\Omega - \Omega_{low})/w`,
@@ -253,7 +254,7 @@ def peak_growth(order, mass_ratio, amplitude_ratio, *, variant="consistent"):
         Tongue order :math:`n`.
     mass_ratio, amplitude_ratio : float
         :math:`m_s/m_t`, :math:`A_0/l_c > 0`.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
 
     Returns
     -------
@@ -264,6 +265,7 @@ def peak_growth(order, mass_ratio, amplitude_ratio, *, variant="consistent"):
     ValueError
         When the tongue has zero width (A0/lc = 0).
     """
+    variant = check_variant(variant)
     from scipy.optimize import minimize_scalar
 
     t = tongue(order, mass_ratio, amplitude_ratio, variant=variant)

@@ -100,7 +100,7 @@ def _unpack(value, size, name):
     return values
 
 
-def modes_on_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 10.0),
+def modes_on_chart(amplitude_ratio, *, variant="eq23-with-omega", omega_range=(0.75, 10.0),
                    mass_ratio_range=(0.0, 3.0), n=160, orders=(1, 2, 3), count=4, curve_points=31,
                    zoom=(3.8, 4.6, 0.0, 0.5)):
     r"""The Fig. 2 chart at fixed :math:`A_0/l_c`, its zoom, and the natural-frequency curves.
@@ -109,7 +109,7 @@ def modes_on_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 
     ----------
     amplitude_ratio : float
         :math:`A_0/l_c` of the charts.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Roll equation of the tongues (:mod:`stsbook.roll.variants`).
     omega_range, mass_ratio_range : (float, float)
         Extent of the whole chart in :math:`\Omega` and :math:`m_s/m_t`.
@@ -137,7 +137,7 @@ def modes_on_chart(amplitude_ratio, *, variant="consistent", omega_range=(0.75, 
         unknown ``variant``.
     """
     amp = _v.check_amplitude(amplitude_ratio)
-    check_variant(variant)
+    variant = check_variant(variant)
     omega_range = _pair(*_unpack(omega_range, 2, "omega_range"), "omega_range", _v.check_omega)
     mass_ratio_range = _pair(*_unpack(mass_ratio_range, 2, "mass_ratio_range"), "mass_ratio_range",
                              _v.check_mass_ratio)

@@ -44,7 +44,7 @@ class ModeInTongue(Result):
         :math:`m_s/m_t`.
     amplitude_ratio : float
         :math:`A_0/l_c` of the roll equation.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Form of the roll equation (Eqs. 19-21, or Eq. 23 as printed).
     omega : float
         The mode frequency :math:`\Omega_k = \omega_k/\omega_c`.
@@ -113,7 +113,7 @@ def _compare(k, om, plane, mu, amp, variant, order=None):
     return ModeInTongue(k, plane, mu, amp, variant, float(om), n, t.omega_low, t.omega_high)
 
 
-def mode_vs_tongue(mass_ratio, amplitude_ratio, *, mode=2, plane="in_plane", variant="consistent",
+def mode_vs_tongue(mass_ratio, amplitude_ratio, *, mode=2, plane="in_plane", variant="eq23-with-omega",
                    order=None):
     r"""Compare a tether mode's frequency with a tongue of Eq. 19 (the paper's roll equation).
 
@@ -127,7 +127,7 @@ def mode_vs_tongue(mass_ratio, amplitude_ratio, *, mode=2, plane="in_plane", var
         Mode number :math:`k`, 1 to 50 (2 is the first flexible mode).
     plane : {"in_plane", "out_of_plane"}
         Which family of modes supplies :math:`\Omega_k`.
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Form of the roll equation.
     order : int or None
         Tongue order :math:`n`; ``None`` takes the one nearest :math:`\Omega_k`
@@ -145,13 +145,13 @@ def mode_vs_tongue(mass_ratio, amplitude_ratio, *, mode=2, plane="in_plane", var
     mu = float(check_mass_ratio(mass_ratio))
     amp = float(_v.check_amplitude(amplitude_ratio))
     mode = _v.check_order(mode, "mode", 1, MAX_COUNT)
-    check_variant(variant)
+    variant = check_variant(variant)
     om = natural_frequencies(mu, count=mode, plane=plane)[mode - 1]
     return _compare(mode, om, plane, mu, amp, variant, order)
 
 
 def tongue_crossings(mass_ratio, amplitude_ratio, *, count=4, plane="in_plane",
-                     variant="consistent", include_rigid=False):
+                     variant="eq23-with-omega", include_rigid=False):
     r"""The modes (of the first ``count``) that lie inside their nearest tongue of Eq. 19.
 
     The rigid mode is skipped unless ``include_rigid``: it is the pitch (or roll)
@@ -166,7 +166,7 @@ def tongue_crossings(mass_ratio, amplitude_ratio, *, count=4, plane="in_plane",
     count : int
         Number of modes examined, 1 to 50.
     plane : {"in_plane", "out_of_plane"}
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Form of the roll equation.
     include_rigid : bool
         Also test mode 1.
@@ -179,7 +179,7 @@ def tongue_crossings(mass_ratio, amplitude_ratio, *, count=4, plane="in_plane",
     mu = float(check_mass_ratio(mass_ratio))
     amp = float(_v.check_amplitude(amplitude_ratio))
     count = _v.check_order(count, "count", 1, MAX_COUNT)
-    check_variant(variant)
+    variant = check_variant(variant)
     om = natural_frequencies(mu, count=count, plane=plane)
     first = 1 if include_rigid else 2
     hits = [_compare(k, om[k - 1], plane, mu, amp, variant) for k in range(first, count + 1)]
@@ -211,7 +211,7 @@ def _inside_function(omega, order, kind):
     return lambda q: characteristic_value(order, q, "a") - target
 
 
-def critical_amplitude(mass_ratio, *, mode=2, plane="in_plane", variant="consistent"):
+def critical_amplitude(mass_ratio, *, mode=2, plane="in_plane", variant="eq23-with-omega"):
     r"""Smallest :math:`A_0/l_c` that puts mode ``mode`` inside its nearest roll tongue.
 
     For a mode at :math:`\Omega_k` above the tongue centre :math:`4/n` the condition is
@@ -229,7 +229,7 @@ def critical_amplitude(mass_ratio, *, mode=2, plane="in_plane", variant="consist
     mode : int
         Mode number :math:`k`, 1 to 50.
     plane : {"in_plane", "out_of_plane"}
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Form of the roll equation.
 
     Returns
@@ -239,7 +239,7 @@ def critical_amplitude(mass_ratio, *, mode=2, plane="in_plane", variant="consist
     """
     mu = float(check_mass_ratio(mass_ratio))
     mode = _v.check_order(mode, "mode", 1, MAX_COUNT)
-    check_variant(variant)
+    variant = check_variant(variant)
     om = float(natural_frequencies(mu, count=mode, plane=plane)[mode - 1])
     n = nearest_tongue_order(om)
     f = _inside_function(om, n, _edge_kind(om, n))
@@ -251,7 +251,7 @@ def critical_amplitude(mass_ratio, *, mode=2, plane="in_plane", variant="consist
     return float(a_max * q_star / q_max)
 
 
-def critical_mass_ratio(amplitude_ratio, *, mode=2, plane="in_plane", variant="consistent"):
+def critical_mass_ratio(amplitude_ratio, *, mode=2, plane="in_plane", variant="eq23-with-omega"):
     r"""Mass ratio below which mode ``mode`` lies inside its nearest roll tongue.
 
     As :math:`\mu` grows, :math:`B_0 \propto 1/(3\mu + 1)` narrows every tongue and the
@@ -267,7 +267,7 @@ def critical_mass_ratio(amplitude_ratio, *, mode=2, plane="in_plane", variant="c
     mode : int
         Mode number :math:`k`, 1 to 50.
     plane : {"in_plane", "out_of_plane"}
-    variant : {"consistent", "printed-eq23"}
+    variant : {"eq23-with-omega", "printed-eq23"}
         Form of the roll equation.
 
     Returns
@@ -283,7 +283,7 @@ def critical_mass_ratio(amplitude_ratio, *, mode=2, plane="in_plane", variant="c
     """
     amp = float(_v.check_amplitude(amplitude_ratio))
     mode = _v.check_order(mode, "mode", 1, MAX_COUNT)
-    check_variant(variant)
+    variant = check_variant(variant)
     check_plane(plane)
     om0 = float(natural_frequencies(0.0, count=mode, plane=plane)[mode - 1])
     n = nearest_tongue_order(om0)
