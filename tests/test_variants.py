@@ -13,6 +13,7 @@ import warnings
 
 import numpy as np
 import pytest
+from cli_runner import run_cli
 from scipy.optimize import brentq
 from scipy.special import mathieu_a, mathieu_b
 
@@ -32,11 +33,6 @@ def _scipy_edges(n, mu, amp, power):
     edge = lambda f: brentq(lambda om: 16 / om**2 - f(n, 2 * B / om**power), 0.9 * c, 1.1 * c,
                             xtol=1e-16, rtol=1e-15)
     return edge(mathieu_a), edge(mathieu_b)
-
-
-def run_cli(*args):
-    p = subprocess.run([sys.executable, "-m", "stsbook", *args], capture_output=True, text=True, timeout=300)
-    return p.returncode, p.stdout, p.stderr
 
 
 def test_the_names_explain_themselves():
@@ -122,7 +118,7 @@ def test_results_charts_and_figures_name_the_new_variant():
     assert ax.get_title().startswith("Roll stability (eq23-with-omega)")
 
 
-# --- the CLI -----------------------------------------------------------------------------------
+# --- the CLI (run in this process: tests/cli_runner.py) -------------------------------------------
 
 POINT = ("--omega", "4", "--mass-ratio", "2", "--amplitude", "0.01")
 
