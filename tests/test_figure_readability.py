@@ -1,4 +1,5 @@
-"""Figures as a reader sees them (issue 15): tick labels apart, no empty band around a legend row.
+"""Figures as a reader sees them (issue 15): tick labels apart, legends off the data, no empty
+band around a legend row.
 
 Everything is measured on the drawn figure: the renderer's own extents of the tick labels, the
 legends and the panels (their tight boxes, labels included), at the figure's dpi (100 dpi: one
@@ -9,9 +10,12 @@ import matplotlib
 matplotlib.use("Agg")
 
 import figure_cache  # noqa: E402
+import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.collections import PathCollection  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.transforms import Bbox  # noqa: E402
 
 from stsbook import figures  # noqa: E402
 from stsbook.figures import style  # noqa: E402
@@ -73,6 +77,81 @@ def legend_row_bands(fig):
 #: narrowest gap between neighbouring tick labels, px: about a space at 11 px; "3.975" and
 #: "4.000" 1.2 px apart read as one number
 MIN_TICK_GAP_PX = 3.0
+
+
+#: a legend may touch data by this much, px (antialiasing, a line along the frame's edge)
+LEGEND_SLACK_PX = 2.0
+
+
+def _inside(points, box):
+    return bool(np.any((points[:, 0] > box.x0) & (points[:, 0] < box.x1)
+                       & (points[:, 1] > box.y0) & (points[:, 1] < box.y1)))
+
+
+def _segments_cross(points, box, step_px=1.0):
+    """True when the polyline through ``points`` (display px, NaN breaks it) enters ``box``:
+    each segment sampled every ``step_px``."""
+    a, b = points[:-1], points[1:]
+    keep = np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
+    a, b = a[keep], b[keep]
+    if not len(a):
+        return False
+    # only segments whose bounding box meets the legend's can cross it
+    near = ((np.maximum(a[:, 0], b[:, 0]) > box.x0) & (np.minimum(a[:, 0], b[:, 0]) < box.x1)
+            & (np.maximum(a[:, 1], b[:, 1]) > box.y0) & (np.minimum(a[:, 1], b[:, 1]) < box.y1))
+    for p, q in zip(a[near], b[near]):
+        n = int(np.hypot(*(q - p)) / step_px) + 2
+        if _inside(p + np.linspace(0, 1, n)[:, None] * (q - p), box):
+            return True
+    return False
+
+
+def _data_drawn(ax, box):
+    """[(kind, label)] of the data of ``ax`` drawn inside ``box`` (display px): its lines (the
+    segments between points, or the points of a marker-only line), scatter points and images.
+    Lines placed partly in axes coordinates (axhline, axvline: guides that span the axes, as
+    the grid does) are not data."""
+    hits = []
+    for line in ax.get_lines():
+        if not line.get_visible() or not line.get_transform().contains_branch(ax.transData):
+            continue
+        xy = line.get_transform().transform(np.column_stack([
+            np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)]))
+        points_only = line.get_linestyle() in ("None", "none", "", " ")
+        if _inside(xy[np.isfinite(xy).all(axis=1)], box) or (
+                not points_only and _segments_cross(xy, box)):
+            hits.append(("line", line.get_label()))
+    for coll in ax.collections:
+        if isinstance(coll, PathCollection) and coll.get_visible() and len(coll.get_offsets()):
+            xy = coll.get_offset_transform().transform(np.asarray(coll.get_offsets(), float))
+            if _inside(xy[np.isfinite(xy).all(axis=1)], box):
+                hits.append(("scatter", coll.get_label()))
+    for image in ax.images:
+        if image.get_visible() and image.get_window_extent().overlaps(box):
+            hits.append(("image", image.get_label()))
+    return hits
+
+
+def legends_over_data(fig, slack=LEGEND_SLACK_PX):
+    """[(axes index, first legend entry, (kind, label))] of the data that the legend of an axes of
+    ``fig`` covers: lines, scatter points and images of its axes (and of twin axes over the same
+    box), within the part of the legend inside the axes (data outside them is clipped), its
+    box shrunk by ``slack`` px."""
+    fig.draw_without_rendering()
+    bad = []
+    for i, ax in enumerate(fig.axes):
+        legend = ax.get_legend()
+        if legend is None or not legend.get_visible():
+            continue
+        lb, ab = legend.get_window_extent(), ax.bbox
+        box = Bbox.from_extents(max(lb.x0, ab.x0) + slack, max(lb.y0, ab.y0) + slack,
+                                min(lb.x1, ab.x1) - slack, min(lb.y1, ab.y1) - slack)
+        if box.width <= 0 or box.height <= 0:
+            continue
+        first = legend.texts[0].get_text() if legend.texts else ""
+        for owner in [o for o in fig.axes if o is ax or o.bbox.bounds == ab.bounds]:
+            bad += [(i, first, hit) for hit in _data_drawn(owner, box)]
+    return bad
 
 
 def _figure(name, layout):
@@ -212,6 +291,12 @@ CASES = [(name, layout) for name in figure_cache.NAMES for layout in ("wide", "s
          if layout == "wide" or figures.REGISTRY[name].to_phone is not None]
 
 
+#: (figure, layout) whose legend still covers data, and why it is left so; each is a strict
+#: xfail, so the test fails once the figure is fixed (then take it off this list)
+LEGENDS_LEFT_OVER_DATA = {
+}
+
+
 def _cases(left_over=None):
     """CASES as pytest parameters in their figure's xdist group; a case of ``left_over``
     ({(name, layout): reason}) is a strict xfail."""
@@ -224,6 +309,33 @@ def _cases(left_over=None):
     return params
 
 
+def test_the_check_sees_a_legend_over_a_line():
+    fig = Figure(figsize=(3, 2), layout="constrained")
+    ax = fig.subplots()
+    ax.plot([0, 1], [0.9, 0.9], label="under the legend")        # two points, both outside it
+    ax.plot([0, 1], [0, 0.05], label="below it")
+    ax.set_ylim(0, 1)
+    ax.legend(loc="upper center")
+    assert [hit for _, _, hit in legends_over_data(fig)] == [("line", "under the legend")]
+    ax.get_legend().set_loc("center")
+    assert legends_over_data(fig) == []                            # between the two lines
+    ax.axhline(0.5, color="k")                                     # a guide, not data
+    assert legends_over_data(fig) == []
+    ax.scatter([0.5], [0.5], label="a point")
+    assert [hit for _, _, hit in legends_over_data(fig)] == [("scatter", "a point")]
+
+
+def test_the_check_sees_a_legend_over_an_image_not_one_beside_the_axes():
+    fig = Figure(figsize=(4, 2), layout="constrained")
+    ax = fig.subplots()
+    ax.imshow(np.ones((4, 4)), extent=(0, 1, 0, 1), label="map")
+    ax.plot([0, 1], [0, 1], label="diagonal")
+    ax.legend(loc="lower right")
+    assert ("image", "map") in [hit for _, _, hit in legends_over_data(fig)]
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))          # outside: nothing covered
+    assert legends_over_data(fig) == []
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name, layout", _cases())
 def test_no_tick_labels_run_together(name, layout):
@@ -233,3 +345,57 @@ def test_no_tick_labels_run_together(name, layout):
     bad = [*overlapping_tick_labels(fig, "x", MIN_TICK_GAP_PX),
            *overlapping_tick_labels(fig, "y", MIN_TICK_GAP_PX)]
     assert bad == [], bad
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, layout", _cases(LEGENDS_LEFT_OVER_DATA))
+def test_no_legend_covers_data(name, layout):
+    """No legend box of a panel lies over the data drawn in it: the lines, points and images."""
+    bad = legends_over_data(_figure(name, layout))
+    assert bad == [], bad
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("layout", ["wide", "stacked"])
+@pytest.mark.parametrize("mass_ratio", [0.01, 3.0])
+def test_the_pumping_explorer_frame_keeps_its_seven_entry_legend_off_the_curves(mass_ratio, layout):
+    """The slider frame of the consistent theory (explorers/consistent.py) has seven curves; their
+    legend sat over them, at every mass ratio of the slider."""
+    from stsbook.figures.consistent_figs import fig_consistent_pumping_frame
+
+    fig = style.fit_to_column(fig_consistent_pumping_frame(mass_ratio, n=120))
+    if layout == "stacked":
+        fig = style.stack_panels(fig, "rows")             # as the explorer's phone frames
+    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend()] + list(fig.legends)
+    assert sum(len(lg.texts) for lg in legends) == 7
+    assert legends_over_data(fig) == []
+
+
+def test_a_legend_below_sits_under_the_x_label_and_keeps_its_panel():
+    fig = Figure(figsize=(9.0, 4.0), layout="constrained")
+    left, right = fig.subplots(1, 2)
+    for k in range(4):
+        left.plot([0, 1], [k, k + 1], label=f"a long legend entry number {k}")
+        right.plot([0, 1], [k + 1, k], label=f"entry {k}")
+    left.set_xlabel("a label\non two lines")
+    style.legend_below(left, ncols=3)       # wider than its panel once fitted: fewer columns
+    style.legend_below(right, fontsize=7)
+    style.fit_to_column(fig)
+    renderer = _drawn(fig)
+    assert legends_over_data(fig) == []
+    for ax in (left, right):
+        box = ax.get_legend().get_window_extent(renderer)
+        under = ax.xaxis.get_tightbbox(renderer)
+        assert box.y1 <= under.y0 and box.y0 >= fig.bbox.y0 - 1           # under the label, seen
+        assert box.width <= ax.bbox.width + 1 and ax.bbox.height > 0.3 * fig.bbox.height  # no collapse
+    assert left.get_legend()._ncols < 3
+
+
+def test_a_small_legend_over_the_data_of_a_phone_panel_gets_a_row_below_it():
+    fig = Figure(figsize=(6.6, 3.0), layout="constrained")
+    ax = fig.subplots()
+    ax.plot([0, 0.5, 1], [0, 1, 0], label="a tent")
+    ax.legend(loc="upper center")                          # on the tent's top, small
+    assert legends_over_data(fig) != []
+    style.stack_panels(fig, "rows")
+    assert legends_over_data(fig) == [] and ax.get_legend() is None

@@ -22,7 +22,7 @@ import numpy as np
 from stsbook.environment import atmosphere as A
 from stsbook.environment import forced_roll as F
 from stsbook.figures import figure
-from stsbook.figures.style import new_figure
+from stsbook.figures.style import legend_below, new_figure
 
 __all__ = ["fig_atmosphere_density", "fig_atmosphere_forces", "fig_roll_forcing_harmonics",
            "fig4_forced_resonance", "fig4_speedup", "draw_fig4_case", "USSA_PRINTED"]
@@ -96,7 +96,9 @@ def fig_atmosphere_forces(model=A.PAPER_DRAG, inclinations=(0.0, 28.5, 57.0, 90.
     ax_y.set_ylabel(r"pitch torque $C_y$ (MN m)")
     for ax in (ax_w, ax_z, ax_y):
         ax.set_xlabel(r"orbits from the ascending node")  # u = tau; fits under each panel
-    ax_w.legend(fontsize=7)
+    # one legend for the three panels, above them: the lines fill every panel
+    fig.legend(*ax_w.get_legend_handles_labels(), loc="outside upper center", ncols=len(inclinations),
+               fontsize=7)
     return fig
 
 
@@ -197,7 +199,7 @@ def fig4_forced_resonance(model=A.PAPER_DRAG, normalisation="dynamics", u0=0.0,
         s = c.speedup(1.0)
         draw_fig4_case(ax, c, f"A0/lc = {amp:g}: e-fold {c.e_folding_orbits:.3g} orbits, "
                           f"to 1°: {'—' if s is None else f'{s:.3g}× sooner'}")
-    axes[0].legend(fontsize=7, loc="lower right")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=2, fontsize=7)
     return fig
 
 
@@ -229,7 +231,7 @@ def fig4_speedup(model=A.PAPER_DRAG, amplitude_ratio=0.2, orbits=40):
     ax_a.set_xlabel("threshold roll amplitude (deg)")
     ax_a.set_ylabel(r"$t_{free}/t_{atm}$")
     ax_a.set_title(f"A0/lc = {amplitude_ratio:g}, u0 = 0", fontsize=9)
-    ax_a.legend(fontsize=7, title="normalisation", title_fontsize=7)
+    legend_below(ax_a, fontsize=7, title="normalisation", title_fontsize=7, ncols=3)
     u0s = np.linspace(0, 180, 13)
     for amp, orb in ((0.2, orbits), (0.01, 300)):
         s1, s10 = [], []
@@ -243,5 +245,5 @@ def fig4_speedup(model=A.PAPER_DRAG, amplitude_ratio=0.2, orbits=40):
     ax_u.set_xlabel(r"argument of latitude at $\tau = 0$, $u_0$ (deg)")
     ax_u.set_ylabel(r"$t_{free}/t_{atm}$")
     ax_u.set_title("orbit phase of the start (dynamics normalisation)", fontsize=9)
-    ax_u.legend(fontsize=7)
+    legend_below(ax_u, fontsize=7, ncols=2)
     return fig

@@ -167,7 +167,8 @@ def fig_consistent_pumping(mass_ratios=(0.01, 2.0), omega_range=(0.5, 6.0), n=40
     for ax, mu in zip(np.atleast_1d(axes), mass_ratios):
         _pumping_axes(ax, mu, omega)
     np.atleast_1d(axes)[0].set_ylabel(r"$B_{\rm eff}/B_0$")
-    np.atleast_1d(axes)[-1].legend(fontsize=7, loc="upper right")
+    fig.legend(*np.atleast_1d(axes)[-1].get_legend_handles_labels(), loc="outside lower center",
+               ncols=3, fontsize=7)  # seven curves fill the panels: the legend goes below
     return fig
 
 
@@ -196,7 +197,7 @@ def fig_consistent_pumping_frame(mass_ratio, *, omega_range=(0.5, 6.0), n=300, f
     ax = fig.subplots()
     _pumping_axes(ax, mass_ratio, omega)
     ax.set_ylabel(r"$B_{\rm eff}/B_0$")
-    ax.legend(fontsize=6, loc="upper right")
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=6)
     return fig
 
 
@@ -279,5 +280,6 @@ def fig_consistent_modes(mass_ratios=None, modes=(2, 3), figsize=(9.0, 3.6)):
         ax.set_xlabel(r"$m_s/m_t$")
         ax.set_title(f"mode {k} (flexible mode {k - 1})", fontsize=10)
     np.atleast_1d(axes)[0].set_ylabel(r"$\int x\,\Phi_k\,dm\ /\ (m_t l_c^2)$")
-    np.atleast_1d(axes)[0].legend(fontsize=7)
+    fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center",
+               ncols=4, fontsize=7)
     return fig

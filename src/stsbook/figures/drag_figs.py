@@ -26,7 +26,7 @@ from stsbook.environment.drag import PAPER_DRAG
 from stsbook.environment.equilibrium import drag_equilibrium
 from stsbook.environment.sweeps import load_sweeps
 from stsbook.figures import figure
-from stsbook.figures.style import new_figure
+from stsbook.figures.style import legend_below, new_figure
 
 __all__ = [
     "fig_drag_damping_growth",
@@ -74,7 +74,9 @@ def fig_drag_tilt_orbit(model=PAPER_DRAG, mass_ratios=(2.0, 0.01)):
         ax2 = ax.twinx()
         ax2.plot(u, wrap(eq.cross_wind), color="C2", lw=0.8, label="cross wind at subsatellite")
         ax2.set_ylabel("cross-track wind (m/s)", color="C2", fontsize=8)
-        ax.legend(fontsize=7, loc="lower left")
+    # one legend for both panels, below them (the twin axes' cross wind fills each panel)
+    (h1, l1), (h2, l2) = ax.get_legend_handles_labels(), ax2.get_legend_handles_labels()
+    fig.legend(h1 + h2, l1 + l2, loc="outside lower center", ncols=3, fontsize=7)
     return fig
 
 
@@ -108,7 +110,7 @@ def fig_drag_damping_growth(sweeps=None, amplitudes=(0.005, 0.01, 0.05, 0.2)):
     ax.set_xlabel(r"$m_s/m_t$")
     ax.set_ylabel("per radian of orbit")
     ax.set_title(r"paper's Eq. 19 at $\Omega = 4$ against the drag damping", fontsize=9)
-    ax.legend(fontsize=7)
+    legend_below(ax, fontsize=7, ncols=2)
     ax_t.semilogx(mus, -v["tilt_deg"], "C0-", label=r"tilt $-\bar\theta$ (balance)")
     ax_t.semilogx(mus, np.clip(-v["tilt_linear_eq18_deg"], 0, 90), "C0:", label="tilt, linear Eq. 18")
     ax_t.set_ylabel("tilt (deg)", color="C0")
@@ -119,7 +121,7 @@ def fig_drag_damping_growth(sweeps=None, amplitudes=(0.005, 0.01, 0.05, 0.2)):
     ax_f.set_ylabel("roll natural frequency", color="C3")
     h1, l1 = ax_t.get_legend_handles_labels()
     h2, l2 = ax_f.get_legend_handles_labels()
-    ax_t.legend(h1 + h2, l1 + l2, fontsize=7, loc="center right")
+    legend_below(ax_t, h1 + h2, l1 + l2, fontsize=7, ncols=2)
     return fig
 
 
@@ -157,7 +159,7 @@ def fig_drag_detuned_tongues(sweeps=None, which=0):
     axes[1].plot(2 * v["roll_frequency"], mus, "g-", lw=1, label=r"centre $2\sqrt{k}$ (with drag stiffness)")
     axes[1].plot(2 * v["gravity_roll_frequency"], mus, "m--", lw=1, label=r"$2\sqrt{1+3\cos^2\bar\theta}$ (tilt only)")
     axes[1].set_xlim(om[0], om[-1])
-    axes[1].legend(fontsize=7, loc="lower left")
+    legend_below(axes[1], fontsize=7, ncols=2)
     axes[0].set_ylabel(r"$m_s/m_t$")
     fig.colorbar(pc, ax=axes, label="growth per radian (< 0: decays)")
     return fig
@@ -311,5 +313,5 @@ def fig4_drag(model=PAPER_DRAG, cases=((0.2, 12), (0.01, 400))):
         c = drag_roll.fig4_drag(4.0, 0.01, a, orbits=n, model=model)
         g = c.floquet
         draw_fig4_drag(ax, c, f"A0/lc = {a:g}: growth {g.growth_rate_drag_free:.3g} → {g.growth_rate:.3g} per rad")
-    axes[0].legend(fontsize=7, loc="lower right")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=7)
     return fig

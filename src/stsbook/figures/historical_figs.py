@@ -14,7 +14,7 @@ import numpy as np
 from matplotlib.ticker import FixedLocator
 
 from stsbook.figures import figure
-from stsbook.figures.style import new_figure
+from stsbook.figures.style import legend_below, new_figure
 from stsbook.physical import orbits_to_days
 from stsbook.roll.floquet import floquet_roll
 from stsbook.roll.historical import historical_trace
@@ -72,7 +72,7 @@ def fig_float32_trace(single=None, double=None, census=None, *, omega=2.0, mass_
     ax.set_ylabel(r"tr $Z(T)$ $-$ 2")
     ax.set_title(rf"(a) $\Omega$ = {omega:g}, $m_s/m_t$ = {mass_ratio:g}, $A_0/l_c$ = {amplitude_ratio:g}",
                  fontsize=10)
-    ax.legend(fontsize=7, loc="lower right")
+    legend_below(ax, fontsize=7, ncols=2)
     mus = np.asarray(census.mass_ratio)
     days = orbits_to_days(census.apparent_e_folding_orbits)
     for j, n in enumerate(census.steps):
@@ -85,5 +85,5 @@ def fig_float32_trace(single=None, double=None, census=None, *, omega=2.0, mass_
     bx.set_ylabel("e-folding time (days)")
     bx.set_title(rf"(b) Eq. 26 applied to the float32 traces, {census.steps.min()}-{census.steps.max()} steps",
                  fontsize=10)
-    bx.legend(fontsize=7, loc="center right")
+    legend_below(bx, fontsize=7, ncols=2)
     return fig

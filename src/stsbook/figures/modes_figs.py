@@ -25,7 +25,7 @@ from stsbook.inplane import control
 from stsbook.tether import mode_tongues as mt
 from stsbook.tether import mode_frequencies as md
 from stsbook.figures import figure
-from stsbook.figures.style import new_figure
+from stsbook.figures.style import legend_below, new_figure
 from stsbook.tether.mode_chart import PLANES, modes_on_chart
 from stsbook.roll.tongues import tongue, tongue_curves
 from stsbook.roll.variants import check_variant
@@ -160,7 +160,7 @@ def fig_tether_mode_shapes(mass_ratios=(0.01, 2.0), count=4):
         ax.axhline(0, color="k", lw=0.5)
         ax.set_title(rf"$m_s/m_t = {mu:g}$", fontsize=10)
         ax.set_xlabel(r"$x/l$ (0: Shuttle, 1: subsatellite)")
-        ax.legend(fontsize=6.5, loc="lower left")
+        legend_below(ax, fontsize=6.5, ncols=2)  # the modes fill the panel
     axes[0].set_ylabel(r"$Y_k$ (max $|Y_k| = 1$)")
     return fig
 
@@ -263,7 +263,7 @@ def draw_modes_on_chart(ax, result, *, panel="chart"):
         ax.set_ylabel(r"$m_s/m_t$")
         ax.set_title(rf"(a) Fig. 2 chart, $A_0/l_c = {result.amplitude_ratio:g}$ ({result.variant}), "
                      r"with $\Omega_k(m_s/m_t)$", fontsize=9)
-        ax.legend(fontsize=6, loc="upper left", ncols=2, framealpha=0.85)
+        legend_below(ax, fontsize=6, ncols=3)  # off the tongue edges
     else:
         mesh = _efold_mesh(ax, result.zoom_chart)
         lo, hi = result.zoom_edges[1]

@@ -22,7 +22,7 @@ from stsbook.model import dynamics as dy
 from stsbook.model.dynamics_checks import jacobi_run, small_amplitude_runs
 from stsbook.model.roll_drive import roll_drive
 from stsbook.figures import figure
-from stsbook.figures.style import new_figure
+from stsbook.figures.style import legend_below, new_figure
 
 __all__ = ["fig_nonlinear_vs_linear", "fig_nonlinear_roll_drive", "fig_nonlinear_jacobi"]
 
@@ -61,8 +61,9 @@ def fig_nonlinear_vs_linear(runs=None):
             axes[1, j].semilogy(nn.orbits[1:], d[1:], f"C{k + 2}-", lw=0.8, label=f"s = {s:g}")
         axes[1, j].set_xlabel("time (orbits)")
         axes[1, j].set_ylim(top * 1e-4, top * 3)
-    axes[0, 0].legend(fontsize=8, loc="best")
-    axes[1, 0].legend(fontsize=8, loc="lower right")
+    # one legend below the grid: top row nonlinear against linear, bottom row the differences
+    (h0, l0), (h1, l1) = axes[0, 0].get_legend_handles_labels(), axes[1, 0].get_legend_handles_labels()
+    fig.legend(h0 + h1, l0 + l1, loc="outside lower center", ncols=len(h0 + h1), fontsize=8)
     axes[1, 0].set_ylabel("|nonlinear - linear|")
     fig.suptitle(rf"$m_s/m_t = {n.mass_ratio:g}$, $\Omega = {n.omega:g}$; $A_0/l_c = \epsilon_0 = s$, "
                  rf"$\theta_0 = \phi_0 = 10s$ (top: $s = {s0:g}$)", fontsize=10)
@@ -144,7 +145,7 @@ def fig_nonlinear_jacobi(sim=None):
     a1.plot(sim.orbits, np.degrees(sim.phi), label=r"roll $\phi$")
     a1.set_xlabel("time (orbits)")
     a1.set_ylabel("deg")
-    a1.legend(fontsize=8)
+    legend_below(a1, fontsize=8, ncols=2)
     a2.plot(sim.orbits, (h - h[0]) / abs(h[0]), "k-", lw=0.8)
     a2.set_xlabel("time (orbits)")
     a2.set_ylabel(r"$(h - h_0)/|h_0|$")

@@ -144,9 +144,11 @@ def fig_ince_strutt(cases=PATH_CASES, q_max=1.2, a_max=5.0, orders=6, variant="e
             for om in PATH_MARKS:
                 if a_lo <= 16 / om ** 2 <= a_hi - 0.4:  # label only the levels the chart shows
                     ax.text(0.01, 16 / om ** 2 + 0.08, rf"$\Omega={om:.3g}$", fontsize=7)
-            ax.legend(fontsize=7, loc="lower right")
         else:
             ax.set_title(r"zoom near $a = 1$ ($\Omega = 4$)", fontsize=10)
+    # the paths and the tongues fill the chart: their legend goes below both panels
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=len(paths),
+               fontsize=7)
     return fig
 
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from stsbook.figures import figure
-from stsbook.figures.style import fit_to_column, new_figure
+from stsbook.figures.style import fit_to_column, legend_below, new_figure
 from stsbook.tether import chain_theory as th
 from stsbook.tether.chain import make_chain
 from stsbook.tether.chain_modes import chain_modes
@@ -75,7 +75,7 @@ def fig_tether_amplitude_limits(mass_ratios=None, beads=40):
     ax.set_xlabel("ms/mt")
     ax.set_ylabel("A0/lc of the first flexible mode (equal mean square)")
     ax.set_title(f"First flexible in-plane mode, N = {beads} beads", fontsize=10)
-    ax.legend(fontsize=7.5, loc="lower right")
+    legend_below(ax, fontsize=7.5, ncols=2)  # the curves and the marked cases fill the panel
     return fig
 
 
@@ -211,7 +211,8 @@ def fig_tether_free_roll(data=None, mass_ratios=(0.01, 2.0)):
         rec = max(recs, key=lambda r: r["amplitude_ratio"])
         draw_envelope(ax, rec, f"ms/mt = {mu:g}: mode 2 at A0/lc = {rec['amplitude_ratio']:g}, "
                                f"Omega = {rec['natural_omega']:.3f}")
-    np.atleast_1d(axes)[0].legend(fontsize=7, loc="upper left")
+    fig.legend(*np.atleast_1d(axes)[0].get_legend_handles_labels(), loc="outside lower center",
+               ncols=3, fontsize=7)
     return fig
 
 
@@ -249,7 +250,7 @@ def fig_tether_sine_parts(data=None):
         ax.set_xlabel("orbit")
         ax.set_ylim(0.3, 1e3)
     axes[0].set_ylabel("max |roll| over the orbit (deg)")
-    axes[0].legend(fontsize=7, loc="upper left")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=7)
     return fig
 
 
@@ -276,19 +277,18 @@ def fig_tether_driven_growth(data=None):
         recs = sorted((r for r in data["driven"] if r["mass_ratio"] == mu), key=lambda r: r["amplitude_ratio"])
         a = [r["amplitude_ratio"] for r in recs]
         c = _color(mu)
-        axes[0].plot(a, [r["eq19_growth"] for r in recs], "-", color=c, lw=1, label=f"Eq. 19, ms/mt = {mu:g}")
-        axes[0].plot(a, [r["first_moment_growth"] for r in recs], "--", color=c, lw=1,
-                     label=f"first order in F, ms/mt = {mu:g}")
+        axes[0].plot(a, [r["eq19_growth"] for r in recs], "-", color=c, lw=1, label=f"ms/mt = {mu:g}")
+        axes[0].plot(a, [r["first_moment_growth"] for r in recs], "--", color=c, lw=1)
         axes[1].plot(a, [r["first_order_growth_fit"] for r in recs], "--", color=c, lw=1)
         axes[1].plot(a, [r["chain_growth"] for r in recs], "o", color=c, ms=5, label=f"chain, ms/mt = {mu:g}")
         axes[1].plot(a, [r["eq19_growth_fit"] for r in recs], "x", color=c, ms=5)
-    axes[0].set_title("Floquet growth (asymptotic)", fontsize=9)
+    axes[0].set_title("Floquet growth (asymptotic; — Eq. 19, -- first order in F)", fontsize=9)
     axes[1].set_title(f"fitted over orbits {data['driven_orbits'] // 3}-{data['driven_orbits']} "
                       "(o chain, -- first order in F, x Eq. 19)", fontsize=9)
     for ax in axes:
         ax.set_xlabel("A0/lc of the driven wave (equal mean square)")
         ax.axhline(0, color="0.6", lw=0.5)
-        ax.legend(fontsize=7)
+        legend_below(ax, fontsize=7, ncols=3)  # colour: ms/mt; line style: as in the titles
     axes[0].set_ylabel("roll growth (e-folds per orbit)")
     return fig
 
