@@ -566,18 +566,25 @@ def _drop_crowded_minor_labels(fig):
 
 
 def _fit_figure_legends(fig):
-    """Give a figure legend wider than the figure fewer columns."""
-    fig.draw_without_rendering()
+    """Give a figure legend wider than the figure fewer columns (halved until it fits), at its
+    own font size. Its size is measured without a layout pass, which a legend wider than the
+    figure would make constrained layout give up on (with a warning)."""
+    renderer = fig._get_renderer()
     for old in list(fig.legends):
         ncols = old._ncols
-        if ncols <= 1 or old.get_window_extent().width <= fig.bbox.width:
-            continue
-        loc = next((name for name, code in Legend.codes.items() if code == old._loc), "best")
-        if getattr(old, "_outside_loc", None):
-            loc = f"outside {loc}"
-        handles, labels = old.legend_handles, [t.get_text() for t in old.texts]
-        fig.legends.remove(old)
-        fig.legend(handles, labels, ncols=max(1, ncols // 2), loc=loc)
+        while ncols > 1 and old.get_window_extent(renderer).width > fig.bbox.width:
+            loc = next((name for name, code in Legend.codes.items() if code == old._loc), "best")
+            if getattr(old, "_outside_loc", None):
+                loc = f"outside {loc}"
+            handles, labels = old.legend_handles, [t.get_text() for t in old.texts]
+            size = old.texts[0].get_fontsize()
+            ncols = max(1, ncols // 2)
+            fig.legends.remove(old)
+            old = fig.legend(handles, labels, ncols=ncols, loc=loc, fontsize=size)
+    # the panels' rows were sized without the legends above or below them: make room for those
+    extra = sum(lg.get_window_extent(renderer).height for lg in fig.legends
+                if getattr(lg, "_outside_loc", None)) / fig.dpi
+    fig.set_size_inches(fig.get_figwidth(), fig.get_figheight() + extra)
 
 
 def _show_own_ticks(ax, below, left):
