@@ -674,6 +674,9 @@ def test_every_explorer_has_a_case():
 @pytest.mark.slow
 @pytest.mark.parametrize("name", EXPLORERS)
 def test_explorer_redraw_budget_and_cli_parity(name, monkeypatch, capsys):
+    # the wide frames only, as Jupyter builds them: the numbers a frame shows are the same in its
+    # phone frame, whose build the phone-frame tests above check
+    monkeypatch.delenv(_web.PHONE_ENV)
     case = globals().get(f"_case_{name.split('.')[1]}")
     assert case is not None, f"{name} has no case: add _case_{name.split('.')[1]} to tests/test_widgets.py"
     seconds, frames = case(monkeypatch)
