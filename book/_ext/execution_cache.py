@@ -2,7 +2,7 @@
 
 myst-nb's ``cache`` mode (jupyter-cache) keys each chapter's stored outputs on the chapter's own
 code cells, so an edit of ``src/stsbook`` alone would leave every chapter showing old outputs
-(MyST-NB issue 299). Here the cache lives in a folder named after a hash of everything the
+(myst-nb does not track the modules a chapter imports). Here the cache lives in a folder named after a hash of everything the
 outputs depend on besides the chapter's code, :func:`execution_key`:
 
 * the package's sources and data (``src/stsbook``),

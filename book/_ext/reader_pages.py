@@ -14,7 +14,7 @@
   downloads one frame per explorer, not all of them.
 * Loads ``stsbook-nav.js`` on every page: the sidebar toggles of pydata-sphinx-theme 0.17
   and sphinx-book-theme 1.3 do nothing in the visible header (pydata-sphinx-theme
-  issue #2451); the script makes both toggles open and close at every width.
+  bug tracker, #2451); the script makes both toggles open and close at every width.
 * The footer's copyright runs from the book's first year (``copyright`` in ``_config.yml``)
   to the year of the build.
 * Writes ``favicon.ico`` at the root of the HTML (browsers ask for it whatever the page
